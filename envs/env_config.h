@@ -1,0 +1,153 @@
+// Plain configuration structs of the environment. Filled from YAML by app/ (the only module that
+// reads YAML); every field here has a default equal to the documented default in
+// configs/env/default.yaml, and is validated where it is used (constructors throw
+// ConfigError naming the field).
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hmloco {
+
+// Thrown by constructors for invalid configuration; `path` is the dotted config path.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& path, const std::string& message)
+      : std::runtime_error(path + ": " + message), path_(path) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+struct SimConfig {
+  double dt = 0.005;   // physics step (s)
+  int decimation = 4;  // physics steps per control step (50 Hz control)
+  int iterations = 10;          // MuJoCo solver iterations (mjOption.iterations)
+  int ls_iterations = 10;       // line-search iterations (mjOption.noslip... kept for the solver)
+  std::string solver = "newton";  // newton | cg | pgs
+  std::string cone = "pyramidal";  // pyramidal | elliptic
+};
+
+struct JointConfig {
+  std::string name;          // MJCF joint name (the actuator has the same name)
+  double default_pos = 0.0;  // rad
+  double kp = 0.0;           // N m / rad
+  double kd = 0.0;           // N m s / rad
+};
+
+struct RobotConfig {
+  std::string mjcf = "assets/g1/g1.xml";  // relative to the repository root, or absolute
+  std::vector<JointConfig> joints;        // action order
+  double action_scale = 0.25;             // target = default + action_scale * action
+  double spawn_height = 0.79;             // pelvis height above the terrain at reset (m)
+  std::string base_body = "pelvis";
+  std::string torso_body = "torso_link";
+  std::vector<std::string> foot_bodies = {"left_ankle_roll_link", "right_ankle_roll_link"};
+  std::string imu_site = "imu";
+};
+
+// Terrain types, one column each in the tile grid.
+struct TerrainConfig {
+  std::string mode = "curriculum";  // plane | curriculum (heightfield tile grid)
+  std::vector<std::string> types = {"flat",       "slope_up",   "slope_down", "rough",
+                                    "stairs_up", "stairs_down", "boxes"};
+  int num_levels = 10;            // rows: difficulty 0 .. 1
+  double tile_size = 8.0;         // m, square tiles
+  double resolution = 0.05;       // heightfield cell (m)
+  double border = 2.0;            // flat border around the grid (m)
+  unsigned seed = 1;
+  // Difficulty-scaled parameters: value = min + difficulty * (max - min).
+  double slope_rise_min = 0.0, slope_rise_max = 0.4;     // rise over run of the pyramid slopes
+  double rough_min = 0.02, rough_max = 0.10;             // peak-to-peak height noise (m)
+  double rough_cell = 0.10;                              // correlation size of the noise (m)
+  double step_min = 0.05, step_max = 0.23;               // stair riser (m)
+  double tread = 0.30;                                   // stair tread (m)
+  double box_min = 0.05, box_max = 0.20;                 // box height (m)
+  double box_size_min = 0.4, box_size_max = 1.0;         // box footprint edge (m)
+  double platform = 2.0;          // flat spawn platform in the tile centre (m)
+  // Curriculum.
+  bool curriculum = true;
+  int max_init_level = 2;          // initial levels drawn from 0..max_init_level
+};
+
+struct HeightmapNoiseConfig {
+  double std = 0.0;            // per-cell Gaussian std (m)
+  double offset_std = 0.0;     // per-episode constant offset std (m)
+  double outlier_prob = 0.0;   // per-cell probability of an outlier
+  double outlier_scale = 0.2;  // outlier magnitude (uniform in +-scale, m)
+  double dropout_prob = 0.0;   // per-cell probability that a cell is missing
+  double drift_std = 0.0;      // random-walk drift of the offset per control step (m)
+};
+
+struct HeightmapConfig {
+  bool enabled = true;
+  std::string source = "ground_truth";  // registry name: ground_truth | noisy | eds
+  double length = 0.98;                 // extent along the robot's x (m)
+  double width = 0.70;                  // extent along the robot's y (m)
+  double resolution = 0.07;             // m
+  double offset_x = 0.20;               // grid centre shifted forward (m)
+  double missing_value = 0.0;           // value of a missing cell (before clipping)
+  double clip = 1.0;                    // values clipped to +-clip (m)
+  // Values are (terrain height at the cell) - (base height) + base_offset: with the default
+  // base_offset 0.78 (the base-height target) a robot standing on flat ground reads ~0.
+  double base_offset = 0.78;
+  HeightmapNoiseConfig noise;
+  std::string eds_model;                // model file for source: eds
+};
+
+struct CommandConfig {
+  double vx_min = -1.0, vx_max = 1.0;   // m/s
+  double vy_min = -0.5, vy_max = 0.5;   // m/s
+  double wz_min = -1.0, wz_max = 1.0;   // rad/s
+  double resample_s = 10.0;             // resampling period
+  double standing_share = 0.02;         // share of envs commanded to stand still
+  bool heading_mode = false;            // wz from a heading target
+  double heading_stiffness = 0.5;       // wz = stiffness * heading error (clipped to range)
+};
+
+struct RewardTermConfig {
+  std::string name;
+  double weight = 0.0;
+  std::map<std::string, double> params;            // numeric parameters
+  std::map<std::string, std::string> string_params;  // e.g. joint-name patterns
+};
+
+struct ObservationTermConfig {
+  std::string name;
+  double scale = 1.0;
+  double noise = 0.0;  // uniform noise half-width, added after scaling
+  double clip = 100.0;
+};
+
+struct ObservationGroupConfig {
+  std::vector<ObservationTermConfig> terms;
+  int history = 1;  // number of stacked frames (1 = no history)
+  bool noise = true;
+};
+
+struct TerminationConfig {
+  std::vector<std::string> illegal_contact_bodies = {"pelvis", "torso_link"};
+  double min_base_height = 0.3;   // above the terrain (m)
+  double max_tilt = 1.0;          // rad between the base z axis and world z
+};
+
+struct EnvConfig {
+  int num_envs = 64;
+  int seed = 0;
+  int threads = 0;                // 0 = OpenMP default
+  double episode_length_s = 20.0;
+  SimConfig sim;
+  RobotConfig robot;
+  TerrainConfig terrain;
+  HeightmapConfig heightmap;
+  CommandConfig commands;
+  std::vector<RewardTermConfig> rewards;
+  ObservationGroupConfig policy_obs;
+  ObservationGroupConfig critic_obs;
+  TerminationConfig terminations;
+};
+
+}  // namespace hmloco

@@ -1,0 +1,24 @@
+include(GoogleTest)
+# One test executable per *_test.cc file, named <module>_<file>; each links its module's library
+# (and the double-precision network library for tests/policy/nn_*).
+add_library(hmloco_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cc)
+target_link_libraries(hmloco_test_support PUBLIC hmloco_envs GTest::gtest)
+
+function(hmloco_add_tests module libs)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${module}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE ${libs} hmloco_test_support GTest::gtest_main)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  endforeach()
+endfunction()
+
+hmloco_add_tests(nn hmloco_nn_f64)
+hmloco_add_tests(policy hmloco_policy)
+hmloco_add_tests(envs hmloco_envs)
+hmloco_add_tests(rl hmloco_rl)
+hmloco_add_tests(perception hmloco_perception)
+hmloco_add_tests(app hmloco_app)
