@@ -1,0 +1,68 @@
+// Gait terms over the two feet (0 = left, 1 = right).
+#include <algorithm>
+#include <cmath>
+
+#include "envs/rewards/lambda_term.h"
+#include "envs/rewards/reward_term_factories.h"
+#include "envs/rewards/standing_command.h"
+#include "envs/rewards/term_params.h"
+
+namespace hmloco {
+
+// Isaac Lab's feet_air_time_positive_biped: in single stance (exactly one foot down), the
+// shorter of the stance foot's contact time and the swing foot's air time, clipped at
+// `threshold`; 0 in double support, in flight and for standing commands. Rewards long,
+// alternating steps, but on its own also standing on one leg (see feet_air_time_symmetry).
+std::unique_ptr<RewardTerm> MakeFeetAirTime(const RewardTermConfig& c, const RewardSetup&) {
+  TermParams p(c);
+  const double threshold = p.PositiveNumber("threshold", 0.4);
+  const double command_threshold = p.NonNegativeNumber("command_threshold", 0.1);
+  p.CheckNoUnknown();
+  return MakeLambdaTerm([threshold, command_threshold](const RobotState& s) {
+    const FootState& l = s.feet[0];
+    const FootState& r = s.feet[1];
+    if (l.in_contact == r.in_contact || IsStandingCommand(s.command, command_threshold)) {
+      return 0.0;
+    }
+    const double l_mode = l.in_contact ? l.contact_time : l.air_time;
+    const double r_mode = r.in_contact ? r.contact_time : r.air_time;
+    return std::min(std::min(l_mode, r_mode), threshold);
+  });
+}
+
+// The paper's symmetry penalty magnitude: (air_L - air_R)^2 + (stance_L - stance_R)^2 over the
+// last completed swing and stance durations, each difference clipped to +-clip. With
+// include_current (default), a phase still running counts once it outlasts the last completed
+// one: otherwise a foot held up forever never completes a swing and the exploit it is meant to
+// close (stand on one leg, collect the air-time reward) goes unpenalized.
+std::unique_ptr<RewardTerm> MakeFeetAirTimeSymmetry(const RewardTermConfig& c, const RewardSetup&) {
+  TermParams p(c);
+  const double clip = p.PositiveNumber("clip", 0.5);
+  const bool include_current = p.Flag("include_current", true);
+  p.CheckNoUnknown();
+  return MakeLambdaTerm([clip, include_current](const RobotState& s) {
+    auto air = [include_current](const FootState& f) {
+      return include_current ? std::max(f.last_air_time, f.air_time) : f.last_air_time;
+    };
+    auto stance = [include_current](const FootState& f) {
+      return include_current ? std::max(f.last_contact_time, f.contact_time) : f.last_contact_time;
+    };
+    const double d_air = std::clamp(air(s.feet[0]) - air(s.feet[1]), -clip, clip);
+    const double d_stance = std::clamp(stance(s.feet[0]) - stance(s.feet[1]), -clip, clip);
+    return d_air * d_air + d_stance * d_stance;
+  });
+}
+
+// sum over feet in contact of the foot's horizontal world speed (m/s).
+std::unique_ptr<RewardTerm> MakeFeetSlide(const RewardTermConfig& c, const RewardSetup&) {
+  TermParams(c).CheckNoUnknown();
+  return MakeLambdaTerm([](const RobotState& s) {
+    double sum = 0.0;
+    for (const FootState& f : s.feet) {
+      if (f.in_contact) sum += f.vel_w.head<2>().norm();
+    }
+    return sum;
+  });
+}
+
+}  // namespace hmloco
