@@ -1,6 +1,7 @@
 #include "policy/observation_normalizer.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace hmloco {
 
@@ -8,44 +9,76 @@ ObservationNormalizer::ObservationNormalizer(int dim, double epsilon, double cli
     : mean_(Eigen::VectorXd::Zero(dim)),
       var_(Eigen::VectorXd::Ones(dim)),
       epsilon_(epsilon),
-      clip_(clip) {}
-
-void ObservationNormalizer::Update(const Eigen::MatrixXf& batch) {
-  const double n = static_cast<double>(batch.cols());
-  if (n == 0) return;
-  const Eigen::MatrixXd x = batch.cast<double>();
-  const Eigen::VectorXd batch_mean = x.rowwise().mean();
-  const Eigen::VectorXd batch_var =
-      (x.colwise() - batch_mean).array().square().rowwise().sum() / n;
-  const double total = count_ + n;
-  const Eigen::VectorXd delta = batch_mean - mean_;
-  if (count_ == 0.0) {
-    mean_ = batch_mean;
-    var_ = batch_var;
-  } else {
-    mean_ += delta * (n / total);
-    var_ = (var_ * count_ + batch_var * n + delta.array().square().matrix() * (count_ * n / total)) /
-           total;
-  }
-  count_ = total;
+      clip_(clip),
+      batch_mean_(dim),
+      batch_m2_(dim) {
+  RefreshFloatStats();
 }
 
-void ObservationNormalizer::Normalize(const Eigen::MatrixXf& x, Eigen::MatrixXf* out) const {
-  const Eigen::ArrayXf mean = mean_.cast<float>().array();
-  const Eigen::ArrayXf inv_std = (var_.array() + epsilon_).rsqrt().cast<float>();
+void ObservationNormalizer::Update(const Eigen::Ref<const Eigen::MatrixXf>& batch) {
+  const Eigen::Index n_cols = batch.cols();
+  if (n_cols == 0) return;
+  if (batch.rows() != dim()) {
+    throw std::invalid_argument("normalizer: batch has " + std::to_string(batch.rows()) +
+                                " rows, expected " + std::to_string(dim()));
+  }
+  const double n = static_cast<double>(n_cols);
+  // Two passes over the batch in double (mean, then centered squares) for an exact batch variance.
+  batch_mean_.setZero();
+  for (Eigen::Index j = 0; j < n_cols; ++j) batch_mean_ += batch.col(j).cast<double>();
+  batch_mean_ /= n;
+  batch_m2_.setZero();
+  for (Eigen::Index j = 0; j < n_cols; ++j) {
+    batch_m2_.array() += (batch.col(j).cast<double>() - batch_mean_).array().square();
+  }
+  if (count_ == 0.0) {
+    mean_ = batch_mean_;
+    var_ = batch_m2_ / n;
+  } else {
+    // Chan et al.: M2 = M2_a + M2_b + delta^2 * n_a * n_b / n.
+    const double total = count_ + n;
+    for (Eigen::Index i = 0; i < mean_.size(); ++i) {
+      const double delta = batch_mean_[i] - mean_[i];
+      mean_[i] += delta * (n / total);
+      var_[i] = (var_[i] * count_ + batch_m2_[i] + delta * delta * (count_ * n / total)) / total;
+    }
+  }
+  count_ += n;
+  RefreshFloatStats();
+}
+
+void ObservationNormalizer::Normalize(const Eigen::Ref<const Eigen::MatrixXf>& x,
+                                      Eigen::MatrixXf* out) const {
+  if (x.rows() != dim()) {
+    throw std::invalid_argument("normalizer: input has " + std::to_string(x.rows()) +
+                                " rows, expected " + std::to_string(dim()));
+  }
   const float c = static_cast<float>(clip_);
+  // Resizing to the same shape is a no-op, so `out` may alias x.
   out->resize(x.rows(), x.cols());
   for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    out->col(j) = ((x.col(j).array() - mean) * inv_std).cwiseMax(-c).cwiseMin(c).matrix();
+    out->col(j) = ((x.col(j).array() - mean_f_) * inv_std_f_).cwiseMax(-c).cwiseMin(c).matrix();
   }
 }
 
 void ObservationNormalizer::SetState(const Eigen::VectorXd& mean, const Eigen::VectorXd& var,
                                      double count) {
   if (mean.size() != var.size()) throw std::invalid_argument("normalizer: mean/var size differ");
+  if (mean_.size() != 0 && mean.size() != mean_.size()) {
+    throw std::invalid_argument("normalizer: state has dim " + std::to_string(mean.size()) +
+                                ", expected " + std::to_string(mean_.size()));
+  }
   mean_ = mean;
   var_ = var;
   count_ = count;
+  batch_mean_.resize(mean.size());
+  batch_m2_.resize(mean.size());
+  RefreshFloatStats();
+}
+
+void ObservationNormalizer::RefreshFloatStats() {
+  mean_f_ = mean_.cast<float>().array();
+  inv_std_f_ = (var_.array() + epsilon_).rsqrt().cast<float>();
 }
 
 }  // namespace hmloco
