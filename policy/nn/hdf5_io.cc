@@ -1,0 +1,274 @@
+#include "policy/nn/hdf5_io.h"
+
+#include <set>
+#include <stdexcept>
+
+namespace hmloco::nn {
+inline namespace HMLOCO_NN_NAMESPACE {
+namespace {
+
+template <typename T>
+const H5::PredType& MemType();
+template <>
+const H5::PredType& MemType<float>() {
+  return H5::PredType::NATIVE_FLOAT;
+}
+template <>
+const H5::PredType& MemType<double>() {
+  return H5::PredType::NATIVE_DOUBLE;
+}
+template <typename T>
+const H5::PredType& FileType();
+template <>
+const H5::PredType& FileType<float>() {
+  return H5::PredType::IEEE_F32LE;
+}
+template <>
+const H5::PredType& FileType<double>() {
+  return H5::PredType::IEEE_F64LE;
+}
+
+std::string ObjectPath(const H5::H5Object& object, const std::string& name) {
+  std::string path = object.getObjName();
+  if (path.empty() || path.back() != '/') path += '/';
+  return path + name;
+}
+
+std::string ShapeText(const std::vector<hsize_t>& dims) {
+  std::string s = "(";
+  for (size_t i = 0; i < dims.size(); ++i) {
+    if (i > 0) s += ", ";
+    s += std::to_string(dims[i]);
+  }
+  if (dims.size() == 1) s += ",";
+  return s + ")";
+}
+
+[[noreturn]] void Fail(const std::string& source, const std::string& message) {
+  throw std::runtime_error(source + ": " + message);
+}
+
+template <typename T>
+void WriteArray(H5::Group& group, const std::string& name, const T* row_major,
+                const std::vector<hsize_t>& dims) {
+  if (group.nameExists(name)) group.unlink(name);
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  H5::DataSet dataset = group.createDataSet(name, FileType<T>(), space);
+  dataset.write(row_major, MemType<T>());
+}
+
+template <typename T>
+void WriteMatrixT(H5::Group& group, const std::string& name,
+                  const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& m) {
+  const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major = m;
+  WriteArray<T>(group, name, row_major.data(),
+                {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())});
+}
+
+// Opens dataset `name`, checks it holds floats, returns it and its dims.
+H5::DataSet OpenFloatDataset(const H5::Group& group, const std::string& name,
+                             const std::string& source, std::vector<hsize_t>* dims) {
+  const std::string path = ObjectPath(group, name);
+  if (!group.nameExists(name) || group.childObjType(name) != H5O_TYPE_DATASET) {
+    Fail(source, "missing dataset '" + path + "'");
+  }
+  H5::DataSet dataset = group.openDataSet(name);
+  if (dataset.getTypeClass() != H5T_FLOAT) {
+    Fail(source, "dataset '" + path + "' does not hold floating-point values");
+  }
+  const H5::DataSpace space = dataset.getSpace();
+  dims->assign(static_cast<size_t>(space.getSimpleExtentNdims()), 0);
+  space.getSimpleExtentDims(dims->data());
+  return dataset;
+}
+
+template <typename T>
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadRowMajor(const H5::DataSet& dataset,
+                                                              hsize_t rows, hsize_t cols) {
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major(rows, cols);
+  if (row_major.size() > 0) dataset.read(row_major.data(), MemType<T>());
+  return row_major;
+}
+
+H5::Attribute ReplaceAttribute(H5::H5Object& object, const std::string& name,
+                               const H5::DataType& type) {
+  if (object.attrExists(name)) object.removeAttr(name);
+  return object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+}
+
+H5::Attribute OpenAttribute(const H5::H5Object& object, const std::string& name,
+                            const std::string& source, H5T_class_t type_class) {
+  if (!object.attrExists(name)) {
+    Fail(source, "missing attribute '" + name + "' on '" + object.getObjName() + "'");
+  }
+  H5::Attribute attr = object.openAttribute(name);
+  if (attr.getTypeClass() != type_class) {
+    Fail(source, "attribute '" + name + "' on '" + object.getObjName() + "' has the wrong type");
+  }
+  return attr;
+}
+
+}  // namespace
+
+void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixXf& m) {
+  WriteMatrixT<float>(group, name, m);
+}
+void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixXd& m) {
+  WriteMatrixT<double>(group, name, m);
+}
+void WriteVector(H5::Group& group, const std::string& name, const Eigen::VectorXf& v) {
+  WriteArray<float>(group, name, v.data(), {static_cast<hsize_t>(v.size())});
+}
+void WriteVector(H5::Group& group, const std::string& name, const Eigen::VectorXd& v) {
+  WriteArray<double>(group, name, v.data(), {static_cast<hsize_t>(v.size())});
+}
+
+template <typename T>
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadMatrix(const H5::Group& group,
+                                                            const std::string& name,
+                                                            const std::string& source) {
+  std::vector<hsize_t> dims;
+  const H5::DataSet dataset = OpenFloatDataset(group, name, source, &dims);
+  if (dims.size() != 2) {
+    Fail(source, "dataset '" + ObjectPath(group, name) + "' has shape " + ShapeText(dims) +
+                     ", expected a 2-D matrix");
+  }
+  return ReadRowMajor<T>(dataset, dims[0], dims[1]);
+}
+
+template <typename T>
+Eigen::Matrix<T, Eigen::Dynamic, 1> ReadVector(const H5::Group& group, const std::string& name,
+                                               const std::string& source) {
+  std::vector<hsize_t> dims;
+  const H5::DataSet dataset = OpenFloatDataset(group, name, source, &dims);
+  if (dims.size() != 1) {
+    Fail(source, "dataset '" + ObjectPath(group, name) + "' has shape " + ShapeText(dims) +
+                     ", expected a 1-D vector");
+  }
+  Eigen::Matrix<T, Eigen::Dynamic, 1> v(dims[0]);
+  if (v.size() > 0) dataset.read(v.data(), MemType<T>());
+  return v;
+}
+
+template Eigen::MatrixXf ReadMatrix<float>(const H5::Group&, const std::string&,
+                                           const std::string&);
+template Eigen::MatrixXd ReadMatrix<double>(const H5::Group&, const std::string&,
+                                            const std::string&);
+template Eigen::VectorXf ReadVector<float>(const H5::Group&, const std::string&,
+                                           const std::string&);
+template Eigen::VectorXd ReadVector<double>(const H5::Group&, const std::string&,
+                                            const std::string&);
+
+void ReadMatrixInto(const H5::Group& group, const std::string& name, const std::string& source,
+                    Matrix* dst) {
+  std::vector<hsize_t> dims;
+  const H5::DataSet dataset = OpenFloatDataset(group, name, source, &dims);
+  const std::vector<hsize_t> expected = {static_cast<hsize_t>(dst->rows()),
+                                         static_cast<hsize_t>(dst->cols())};
+  if (dims != expected) {
+    Fail(source, "dataset '" + ObjectPath(group, name) + "' has shape " + ShapeText(dims) +
+                     ", expected " + ShapeText(expected));
+  }
+  *dst = ReadRowMajor<Scalar>(dataset, dims[0], dims[1]);
+}
+
+void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors) {
+  for (const auto& [name, m] : tensors) WriteMatrix(group, name, *m);
+}
+
+void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors,
+                 const std::string& source, bool allow_extra) {
+  std::set<std::string> expected;
+  for (const auto& t : tensors) expected.insert(t.first);
+  if (!allow_extra) {
+    for (hsize_t i = 0; i < group.getNumObjs(); ++i) {
+      const std::string name = group.getObjnameByIdx(i);
+      if (group.childObjType(name) == H5O_TYPE_DATASET && expected.count(name) == 0) {
+        Fail(source, "unexpected dataset '" + ObjectPath(group, name) +
+                         "' (not a tensor of the model being loaded)");
+      }
+    }
+  }
+  // Read everything into temporaries first, so a failure leaves the tensors unchanged.
+  std::vector<Matrix> values;
+  values.reserve(tensors.size());
+  for (const auto& [name, m] : tensors) {
+    values.push_back(Matrix(m->rows(), m->cols()));
+    ReadMatrixInto(group, name, source, &values.back());
+  }
+  for (size_t i = 0; i < tensors.size(); ++i) *tensors[i].second = std::move(values[i]);
+}
+
+void SaveParameters(H5::Group& group, Module& module) {
+  std::vector<NamedTensor> tensors;
+  for (Param& p : module.Parameters()) tensors.emplace_back(p.name, p.value);
+  SaveTensors(group, tensors);
+  WriteIntAttribute(group, "format_version", kParameterFormatVersion);
+  WriteStringAttribute(group, "module_type", module.TypeName());
+}
+
+void LoadParameters(const H5::Group& group, Module& module, const std::string& source) {
+  const int64_t version = ReadIntAttribute(group, "format_version", source);
+  if (version < 1 || version > kParameterFormatVersion) {
+    Fail(source, "group '" + group.getObjName() + "' has format_version " +
+                     std::to_string(version) + ", this build reads up to " +
+                     std::to_string(kParameterFormatVersion));
+  }
+  std::vector<NamedTensor> tensors;
+  for (Param& p : module.Parameters()) tensors.emplace_back(p.name, p.value);
+  LoadTensors(group, tensors, source, /*allow_extra=*/false);
+}
+
+bool HasAttribute(const H5::H5Object& object, const std::string& name) {
+  return object.attrExists(name);
+}
+
+void WriteStringAttribute(H5::H5Object& object, const std::string& name,
+                          const std::string& value) {
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  type.setCset(H5T_CSET_UTF8);
+  ReplaceAttribute(object, name, type).write(type, value);
+}
+
+void WriteDoubleAttribute(H5::H5Object& object, const std::string& name, double value) {
+  ReplaceAttribute(object, name, H5::PredType::IEEE_F64LE)
+      .write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+void WriteIntAttribute(H5::H5Object& object, const std::string& name, int64_t value) {
+  ReplaceAttribute(object, name, H5::PredType::STD_I64LE)
+      .write(H5::PredType::NATIVE_INT64, &value);
+}
+
+std::string ReadStringAttribute(const H5::H5Object& object, const std::string& name,
+                                const std::string& source) {
+  H5::Attribute attr = OpenAttribute(object, name, source, H5T_STRING);
+  std::string value;
+  attr.read(attr.getStrType(), value);
+  return value;
+}
+
+double ReadDoubleAttribute(const H5::H5Object& object, const std::string& name,
+                           const std::string& source) {
+  if (object.attrExists(name) && object.openAttribute(name).getTypeClass() == H5T_INTEGER) {
+    return static_cast<double>(ReadIntAttribute(object, name, source));
+  }
+  double value = 0;
+  OpenAttribute(object, name, source, H5T_FLOAT).read(H5::PredType::NATIVE_DOUBLE, &value);
+  return value;
+}
+
+int64_t ReadIntAttribute(const H5::H5Object& object, const std::string& name,
+                         const std::string& source) {
+  int64_t value = 0;
+  OpenAttribute(object, name, source, H5T_INTEGER).read(H5::PredType::NATIVE_INT64, &value);
+  return value;
+}
+
+H5::Group OpenOrCreateGroup(H5::Group& parent, const std::string& name) {
+  if (parent.nameExists(name)) return parent.openGroup(name);
+  return parent.createGroup(name);
+}
+
+}  // namespace HMLOCO_NN_NAMESPACE
+}  // namespace hmloco::nn

@@ -1,0 +1,82 @@
+// HDF5 I/O of network parameters and of the small named arrays and attributes that checkpoints
+// hold (optimizer state, normalizer statistics, config text).
+//
+// Layout, readable with h5py: a module's parameters are datasets in one group (the caller picks
+// the group, e.g. "actor"), each named after the parameter path ("0.weight", "0.bias", ...),
+// plus the group attributes `format_version` (int, kParameterFormatVersion) and `module_type`
+// (TypeName()). Every matrix (rows x cols) is stored as a 2-D dataset of shape (rows, cols) in
+// HDF5's row-major order, so h5py reads a Linear weight as (out, in) and a bias as (out, 1) with
+// the same element values as W(i, j); vectors are 1-D. Data are written in the writer's Scalar
+// (float32 from hmloco_nn_f32, float64 from hmloco_nn_f64); any float dataset is converted on
+// read, so both builds read both.
+//
+// Read errors throw std::runtime_error naming `source` (the file name, passed by the caller),
+// the dataset path and, for shapes, the expected and found shape.
+#pragma once
+
+#include <H5Cpp.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "policy/nn/module.h"
+#include "policy/nn/tensor.h"
+
+namespace hmloco::nn {
+inline namespace HMLOCO_NN_NAMESPACE {
+
+inline constexpr int kParameterFormatVersion = 1;
+
+using NamedTensor = std::pair<std::string, Matrix*>;
+
+// Writes module.Parameters() values and the format attributes into group (overwriting
+// datasets of the same name).
+void SaveParameters(H5::Group& group, Module& module);
+// Reads every parameter of module from group. Throws if the format version is missing or newer,
+// a dataset is missing, a shape differs, or the group holds a dataset that is not a parameter.
+void LoadParameters(const H5::Group& group, Module& module, const std::string& source);
+
+// The same for any named matrices (e.g. Adam::StateTensors()), without format attributes. With
+// allow_extra = false a dataset in group that is not in `tensors` is an error.
+void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors);
+void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors,
+                 const std::string& source, bool allow_extra = false);
+
+// Single datasets. Writing replaces a dataset of the same name.
+void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixXf& m);
+void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixXd& m);
+void WriteVector(H5::Group& group, const std::string& name, const Eigen::VectorXf& v);
+void WriteVector(H5::Group& group, const std::string& name, const Eigen::VectorXd& v);
+// Reads a 2-D dataset (any shape) / a 1-D dataset, converting to T (float or double).
+template <typename T = Scalar>
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadMatrix(const H5::Group& group,
+                                                            const std::string& name,
+                                                            const std::string& source);
+template <typename T = Scalar>
+Eigen::Matrix<T, Eigen::Dynamic, 1> ReadVector(const H5::Group& group, const std::string& name,
+                                               const std::string& source);
+// Reads a 2-D dataset into *dst, whose current shape is the expected one.
+void ReadMatrixInto(const H5::Group& group, const std::string& name, const std::string& source,
+                    Matrix* dst);
+
+// Scalar attributes on a group, dataset or file. Writing replaces an attribute of that name.
+// Strings are variable-length UTF-8 (h5py returns str), so long texts such as a resolved
+// config fit.
+bool HasAttribute(const H5::H5Object& object, const std::string& name);
+void WriteStringAttribute(H5::H5Object& object, const std::string& name, const std::string& value);
+void WriteDoubleAttribute(H5::H5Object& object, const std::string& name, double value);
+void WriteIntAttribute(H5::H5Object& object, const std::string& name, int64_t value);
+std::string ReadStringAttribute(const H5::H5Object& object, const std::string& name,
+                                const std::string& source);
+double ReadDoubleAttribute(const H5::H5Object& object, const std::string& name,
+                           const std::string& source);
+int64_t ReadIntAttribute(const H5::H5Object& object, const std::string& name,
+                         const std::string& source);
+
+// Opens group `name` under parent, creating it when absent.
+H5::Group OpenOrCreateGroup(H5::Group& parent, const std::string& name);
+
+}  // namespace HMLOCO_NN_NAMESPACE
+}  // namespace hmloco::nn
