@@ -2,6 +2,9 @@
 // as one height grid that becomes a MuJoCo heightfield, or an infinite plane. Height() is the
 // ground-truth query: it interpolates the grid exactly as MuJoCo's heightfield collision does
 // (two triangles per cell), so it agrees with what the physics collides with.
+// Layout: levels along world x (level 0 at the lowest x), types along world y (column 0 at the
+// lowest y), a flat border around the tiles, all centred on the world origin. In plane mode
+// there is one level and one (flat) column, TileCenter is the origin and TileAt always succeeds.
 #pragma once
 
 #include <Eigen/Core>
@@ -58,6 +61,8 @@ class TerrainMap {
   double tile_size_ = 8.0;
   double resolution_ = 0.05;
   double border_ = 0.0;
+  int cells_per_tile_ = 0;  // heightfield cells along a tile edge
+  int border_cells_ = 0;
   double half_x_ = 0.0, half_y_ = 0.0;
   double min_height_ = 0.0, max_height_ = 0.0;
   Eigen::MatrixXf heights_;  // (nrow x ncol)
