@@ -178,8 +178,15 @@ void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors) {
 
 void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors,
                  const std::string& source, bool allow_extra) {
+  // Names first (missing, then unexpected), shapes after: an architecture mismatch is reported
+  // as the missing layer rather than as the first differing shape.
   std::set<std::string> expected;
-  for (const auto& t : tensors) expected.insert(t.first);
+  for (const auto& t : tensors) {
+    expected.insert(t.first);
+    if (!group.nameExists(t.first) || group.childObjType(t.first) != H5O_TYPE_DATASET) {
+      Fail(source, "missing dataset '" + ObjectPath(group, t.first) + "'");
+    }
+  }
   if (!allow_extra) {
     for (hsize_t i = 0; i < group.getNumObjs(); ++i) {
       const std::string name = group.getObjnameByIdx(i);

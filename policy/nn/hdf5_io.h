@@ -49,6 +49,16 @@ void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixX
 void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixXd& m);
 void WriteVector(H5::Group& group, const std::string& name, const Eigen::VectorXf& v);
 void WriteVector(H5::Group& group, const std::string& name, const Eigen::VectorXd& v);
+// Expressions (blocks, products, casts) are evaluated in their own scalar type first.
+template <typename Derived>
+void WriteMatrix(H5::Group& group, const std::string& name, const Eigen::MatrixBase<Derived>& m) {
+  WriteMatrix(group, name,
+              Eigen::Matrix<typename Derived::Scalar, Eigen::Dynamic, Eigen::Dynamic>(m));
+}
+template <typename Derived>
+void WriteVector(H5::Group& group, const std::string& name, const Eigen::MatrixBase<Derived>& v) {
+  WriteVector(group, name, Eigen::Matrix<typename Derived::Scalar, Eigen::Dynamic, 1>(v));
+}
 // Reads a 2-D dataset (any shape) / a 1-D dataset, converting to T (float or double).
 template <typename T = Scalar>
 Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadMatrix(const H5::Group& group,

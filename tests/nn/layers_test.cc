@@ -30,6 +30,32 @@ Matrix AwayFromZero(int rows, int cols, std::mt19937_64& rng) {
   return x;
 }
 
+// y = x^2 with a deliberately wrong derivative (x instead of 2x): the checker must flag it.
+class WrongSquare : public Module {
+ public:
+  const Matrix& Forward(const Matrix& x) override {
+    x_ = x;
+    y_ = x.array().square();
+    return y_;
+  }
+  const Matrix& Backward(const Matrix& g) override {
+    gx_ = g.cwiseProduct(x_);
+    return gx_;
+  }
+  std::string TypeName() const override { return "WrongSquare"; }
+
+ private:
+  Matrix x_, y_, gx_;
+};
+
+TEST(GradCheckTest, DetectsAWrongGradient) {
+  WrongSquare wrong;
+  std::mt19937_64 rng(99);
+  const auto errors = testing::CheckGradients(wrong, RandomMatrix(3, 4, rng));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NEAR(errors[0].rel_error, 1.0 / 3.0, 1e-6);  // |x - 2x| / (|x| + |2x|)
+}
+
 TEST(LinearTest, ForwardIsWxPlusB) {
   std::mt19937_64 rng(1);
   Linear layer(3, 2, rng);
