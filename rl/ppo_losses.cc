@@ -4,67 +4,6 @@
 #include <cmath>
 
 namespace hmloco::rl {
-namespace {
-constexpr double kHalfLog2Pi = 0.91893853320467274178;  // 0.5 * log(2 pi)
-}  // namespace
-
-template <typename T>
-void GaussianLogProb(const Mat<T>& actions, const Mat<T>& mean, const Mat<T>& log_std,
-                     Mat<T>* log_prob) {
-  const Eigen::Index batch = actions.cols();
-  const Eigen::Array<T, Eigen::Dynamic, 1> inv_std = (-log_std.col(0).array()).exp();
-  const T constant = static_cast<T>(-log_std.sum() - kHalfLog2Pi * log_std.rows());
-  log_prob->resize(1, batch);
-  for (Eigen::Index b = 0; b < batch; ++b) {
-    const T sq = ((actions.col(b) - mean.col(b)).array() * inv_std).square().sum();
-    (*log_prob)(0, b) = T(-0.5) * sq + constant;
-  }
-}
-
-template <typename T>
-void GaussianLogProbBackward(const Mat<T>& actions, const Mat<T>& mean, const Mat<T>& log_std,
-                             const Mat<T>& grad_log_prob, Mat<T>* grad_mean,
-                             Mat<T>* grad_log_std) {
-  const Eigen::Index batch = actions.cols();
-  const Eigen::Array<T, Eigen::Dynamic, 1> inv_var = (T(-2) * log_std.col(0).array()).exp();
-  grad_mean->resize(actions.rows(), batch);
-  // d log_prob / d mean = (a - mu) / sigma^2; d log_prob / d log_std = ((a - mu) / sigma)^2 - 1.
-  Eigen::Array<T, Eigen::Dynamic, 1> acc = Eigen::Array<T, Eigen::Dynamic, 1>::Zero(log_std.rows());
-  T grad_sum = 0;
-  for (Eigen::Index b = 0; b < batch; ++b) {
-    const T g = grad_log_prob(0, b);
-    const auto diff = (actions.col(b) - mean.col(b)).array();
-    grad_mean->col(b) = (g * diff * inv_var).matrix();
-    acc += g * diff.square() * inv_var;
-    grad_sum += g;
-  }
-  grad_log_std->col(0).array() += acc - grad_sum;
-}
-
-template <typename T>
-double GaussianEntropy(const Mat<T>& log_std) {
-  return static_cast<double>(log_std.rows()) * (0.5 + kHalfLog2Pi) +
-         static_cast<double>(log_std.sum());
-}
-
-template <typename T>
-double GaussianKlMean(const Mat<T>& old_mean, const Mat<T>& old_log_std, const Mat<T>& mean,
-                      const Mat<T>& log_std) {
-  // KL = sum_i log(s_i / s_old_i) + (s_old_i^2 + (mu_old_i - mu_i)^2) / (2 s_i^2) - 1/2.
-  const Eigen::Index batch = mean.cols();
-  if (batch == 0) return 0.0;
-  const Eigen::ArrayXd ls = log_std.col(0).template cast<double>().array();
-  const Eigen::ArrayXd old_ls = old_log_std.col(0).template cast<double>().array();
-  const Eigen::ArrayXd inv_2var = 0.5 * (-2.0 * ls).exp();
-  const double constant = ((ls - old_ls) + (2.0 * old_ls).exp() * inv_2var - 0.5).sum();
-  double sum_sq = 0.0;
-  for (Eigen::Index b = 0; b < batch; ++b) {
-    sum_sq += ((old_mean.col(b) - mean.col(b)).template cast<double>().array().square() * inv_2var)
-                  .sum();
-  }
-  return constant + sum_sq / static_cast<double>(batch);
-}
-
 template <typename T>
 SurrogateStats ClippedSurrogate(const Mat<T>& log_prob, const Mat<T>& old_log_prob,
                                 const Mat<T>& advantages, T clip, Mat<T>* grad_log_prob) {
@@ -125,12 +64,6 @@ double ValueLoss(const Mat<T>& values, const Mat<T>& old_values, const Mat<T>& r
 }
 
 #define HMLOCO_INSTANTIATE_PPO_LOSSES(T)                                                      \
-  template void GaussianLogProb<T>(const Mat<T>&, const Mat<T>&, const Mat<T>&, Mat<T>*);     \
-  template void GaussianLogProbBackward<T>(const Mat<T>&, const Mat<T>&, const Mat<T>&,       \
-                                           const Mat<T>&, Mat<T>*, Mat<T>*);                  \
-  template double GaussianEntropy<T>(const Mat<T>&);                                          \
-  template double GaussianKlMean<T>(const Mat<T>&, const Mat<T>&, const Mat<T>&,              \
-                                    const Mat<T>&);                                           \
   template SurrogateStats ClippedSurrogate<T>(const Mat<T>&, const Mat<T>&, const Mat<T>&, T, \
                                               Mat<T>*);                                       \
   template double ValueLoss<T>(const Mat<T>&, const Mat<T>&, const Mat<T>&, T, bool, Mat<T>*);

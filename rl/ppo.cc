@@ -1,0 +1,148 @@
+#include "rl/ppo.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "envs/env_config.h"
+#include "policy/gaussian.h"
+#include "policy/nn/grad_clip.h"
+#include "rl/ppo_losses.h"
+
+namespace hmloco::rl {
+namespace {
+
+void RequirePositive(const char* path, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw ConfigError(path, "must be positive, got " + std::to_string(value));
+  }
+}
+
+void RequireNonNegative(const char* path, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    throw ConfigError(path, "must be >= 0, got " + std::to_string(value));
+  }
+}
+
+void RequireUnitInterval(const char* path, double value) {
+  if (!(value >= 0.0 && value <= 1.0)) {
+    throw ConfigError(path, "must be in [0, 1], got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void PpoConfig::Validate() const {
+  RequirePositive("ppo.clip_param", clip_param);
+  if (num_learning_epochs <= 0) {
+    throw ConfigError("ppo.num_learning_epochs", "must be >= 1, got " +
+                                                     std::to_string(num_learning_epochs));
+  }
+  if (num_mini_batches <= 0) {
+    throw ConfigError("ppo.num_mini_batches", "must be >= 1, got " +
+                                                  std::to_string(num_mini_batches));
+  }
+  RequirePositive("ppo.learning_rate", learning_rate);
+  if (schedule != "adaptive" && schedule != "fixed") {
+    throw ConfigError("ppo.schedule", "must be 'adaptive' or 'fixed', got '" + schedule + "'");
+  }
+  RequirePositive("ppo.desired_kl", desired_kl);
+  if (!(lr_factor > 1.0)) {
+    throw ConfigError("ppo.lr_factor", "must be > 1, got " + std::to_string(lr_factor));
+  }
+  RequirePositive("ppo.min_lr", min_lr);
+  if (!(max_lr >= min_lr)) {
+    throw ConfigError("ppo.max_lr", "must be >= ppo.min_lr, got " + std::to_string(max_lr));
+  }
+  RequireUnitInterval("ppo.gamma", gamma);
+  RequireUnitInterval("ppo.lam", lam);
+  RequireNonNegative("ppo.value_loss_coef", value_loss_coef);
+  RequireNonNegative("ppo.entropy_coef", entropy_coef);
+  RequirePositive("ppo.max_grad_norm", max_grad_norm);
+  if (num_steps_per_env <= 0) {
+    throw ConfigError("ppo.num_steps_per_env", "must be >= 1, got " +
+                                                   std::to_string(num_steps_per_env));
+  }
+  if (max_iterations < 0) {
+    throw ConfigError("ppo.max_iterations", "must be >= 0, got " + std::to_string(max_iterations));
+  }
+}
+
+Ppo::Ppo(ActorCritic* actor_critic, const PpoConfig& config)
+    : actor_critic_(actor_critic), config_(config) {
+  config_.Validate();
+  if (!actor_critic_) throw std::invalid_argument("Ppo: null actor-critic");
+  params_ = actor_critic_->Parameters();
+  nn::AdamOptions options;
+  options.lr = config_.learning_rate;
+  optimizer_ = std::make_unique<nn::Adam>(params_, options);
+}
+
+void Ppo::ComputeReturns(const Eigen::MatrixXf& last_critic_obs, RolloutStorage* storage) {
+  const Eigen::MatrixXf& last_values = actor_critic_->Value(last_critic_obs);
+  storage->ComputeReturns(last_values, static_cast<float>(config_.gamma),
+                          static_cast<float>(config_.lam), config_.normalize_advantage);
+}
+
+PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
+  ActorCritic& ac = *actor_critic_;
+  const int num_samples = storage.num_samples();
+  const int minibatch_size = num_samples / config_.num_mini_batches;
+  if (minibatch_size == 0) {
+    throw std::invalid_argument("Ppo::Update: " + std::to_string(num_samples) +
+                                " samples cannot fill " +
+                                std::to_string(config_.num_mini_batches) + " minibatches");
+  }
+  const float clip = static_cast<float>(config_.clip_param);
+  const AdaptiveLrConfig adaptive_lr = config_.AdaptiveLr();
+  // The std is state-independent and unchanged since collection: snapshot it as "old".
+  old_log_std_ = ac.log_std();
+
+  PpoStats stats;
+  for (int epoch = 0; epoch < config_.num_learning_epochs; ++epoch) {
+    storage.ShuffledIndices(rng, &permutation_);
+    for (int k = 0; k < config_.num_mini_batches; ++k) {
+      storage.Gather(permutation_.data() + static_cast<size_t>(k) * minibatch_size,
+                     minibatch_size, &batch_);
+      ac.Evaluate(batch_.actor_obs, batch_.critic_obs, batch_.actions);
+
+      const double kl =
+          GaussianKlMean(batch_.old_action_mean, old_log_std_, ac.eval_action_mean(), ac.log_std());
+      if (config_.adaptive()) {
+        optimizer_->set_learning_rate(
+            AdaptLearningRate(optimizer_->learning_rate(), kl, adaptive_lr));
+      }
+
+      const SurrogateStats surrogate = ClippedSurrogate(
+          ac.eval_log_prob(), batch_.old_log_prob, batch_.advantages, clip, &grad_log_prob_);
+      const double value_loss = ValueLoss(ac.eval_values(), batch_.old_values, batch_.returns,
+                                          clip, config_.use_clipped_value_loss, &grad_values_);
+      grad_values_ *= static_cast<float>(config_.value_loss_coef);
+      const double entropy = ac.Entropy();
+
+      // loss = surrogate + c_v value_loss - c_e entropy
+      ac.ZeroGrad();
+      ac.Backward(grad_log_prob_, grad_values_, -config_.entropy_coef);
+      stats.grad_norm += nn::ClipGradNorm(params_, config_.max_grad_norm);
+      optimizer_->Step();
+
+      stats.surrogate_loss += surrogate.loss;
+      stats.value_loss += value_loss;
+      stats.entropy += entropy;
+      stats.kl += kl;
+      stats.clip_fraction += surrogate.clip_fraction;
+      ++stats.num_minibatch_updates;
+    }
+  }
+  const double n = stats.num_minibatch_updates;
+  stats.surrogate_loss /= n;
+  stats.value_loss /= n;
+  stats.entropy /= n;
+  stats.kl /= n;
+  stats.clip_fraction /= n;
+  stats.grad_norm /= n;
+  stats.learning_rate = optimizer_->learning_rate();
+  stats.action_std = ac.MeanActionStd();
+  return stats;
+}
+
+}  // namespace hmloco::rl
