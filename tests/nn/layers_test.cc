@@ -132,6 +132,9 @@ TEST(ActivationTest, EluValuesAndGradients) {
   EXPECT_EQ(y(0, 2), 2.0);
   std::mt19937_64 rng(8);
   ExpectGradientsMatch(elu, AwayFromZero(4, 5, rng), 1e-7);
+  Elu elu_half(0.5);  // alpha != 1 takes the general backward path
+  EXPECT_NEAR(elu_half.Forward(x)(0, 0), 0.5 * (std::exp(-1.0) - 1.0), 1e-15);
+  ExpectGradientsMatch(elu_half, AwayFromZero(4, 5, rng), 1e-7);
 }
 
 TEST(ActivationTest, ReluValuesAndGradients) {
