@@ -13,6 +13,7 @@ namespace hmloco {
 
 struct HeightmapGrid {
   int nx = 0, ny = 0;
+  // length and width are the spanned extents, (nx - 1) and (ny - 1) times the resolution.
   double resolution = 0.0, length = 0.0, width = 0.0, offset_x = 0.0;
   Eigen::Matrix2Xd points;  // (2 x num_points) local (x, y) of each point
 

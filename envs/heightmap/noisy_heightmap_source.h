@@ -1,0 +1,34 @@
+// `noisy`: the ground truth corrupted as a real elevation map would be (heightmap.noise):
+// per-cell Gaussian noise, a per-episode constant offset drawn at Reset that drifts as a random
+// walk every control step, outliers (uniform in +-outlier_scale, added) and dropouts (cells set
+// to heightmap.missing_value), then clipped to +-clip. Each env has its own random stream
+// seeded from context.seed + env, so values do not depend on the thread count.
+#pragma once
+
+#include <vector>
+
+#include "envs/heightmap/heightmap_source.h"
+#include "envs/terrain/uniform_rng.h"
+
+namespace hmloco {
+
+class NoisyHeightmapSource : public HeightmapSource {
+ public:
+  // Throws ConfigError("heightmap.noise.<field>", ...) for negative stds or probabilities
+  // outside [0, 1].
+  explicit NoisyHeightmapSource(const HeightmapContext& context);
+
+  void Allocate(const HeightmapContext& context) override;
+  void Reset(int env) override;
+  void Compute(Eigen::Ref<Eigen::MatrixXd> out) override;
+
+  double offset(int env) const { return offset_[env]; }  // current offset (m)
+
+ private:
+  HeightmapContext context_;
+  HeightmapNoiseConfig noise_;
+  std::vector<UniformRng> rng_;  // (num_envs)
+  std::vector<double> offset_;   // (num_envs) m
+};
+
+}  // namespace hmloco
