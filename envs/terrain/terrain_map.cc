@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 
 #include "envs/terrain/terrain_tiles.h"
@@ -129,6 +130,7 @@ TerrainMap::TerrainMap(const TerrainConfig& config) {
   cells_per_tile_ =
       std::max(2, static_cast<int>(std::lround(config.tile_size / config.resolution)));
   resolution_ = config.tile_size / cells_per_tile_;
+  inv_resolution_ = 1.0 / resolution_;
   tile_size_ = config.tile_size;
   border_cells_ = static_cast<int>(std::lround(config.border / resolution_));
   border_ = border_cells_ * resolution_;
@@ -162,20 +164,21 @@ TerrainMap::TerrainMap(const TerrainConfig& config) {
 // against contacts.
 double TerrainMap::Height(double x, double y) const {
   if (is_plane_) return 0.0;
-  const double fx = (x + half_x_) / resolution_;
-  const double fy = (y + half_y_) / resolution_;
+  const double fx = (x + half_x_) * inv_resolution_;
+  const double fy = (y + half_y_) * inv_resolution_;
   const int ncol = static_cast<int>(heights_.cols()), nrow = static_cast<int>(heights_.rows());
   if (!(fx >= 0.0 && fy >= 0.0 && fx <= ncol - 1 && fy <= nrow - 1)) return 0.0;  // NaN too
   const int c = std::min(static_cast<int>(fx), ncol - 2);
   const int r = std::min(static_cast<int>(fy), nrow - 2);
   const double u = fx - c, v = fy - r;
-  const double h00 = heights_(r, c), h11 = heights_(r + 1, c + 1);
-  if (u >= v) {  // triangle (r, c), (r, c + 1), (r + 1, c + 1)
-    const double h_next_x = heights_(r, c + 1);
-    return h00 + u * (h_next_x - h00) + v * (h11 - h_next_x);
-  }
-  const double h_next_y = heights_(r + 1, c);  // triangle (r, c), (r + 1, c), (r + 1, c + 1)
-  return h00 + v * (h_next_y - h00) + u * (h11 - h_next_y);
+  const float* node = heights_.data() + static_cast<ptrdiff_t>(c) * nrow + r;  // (r, c)
+  const double h00 = node[0], h_next_y = node[1], h_next_x = node[nrow], h11 = node[nrow + 1];
+  // Triangle (r, c), (r, c + 1), (r + 1, c + 1) where u >= v, else (r, c), (r + 1, c),
+  // (r + 1, c + 1); selected without a branch (the side is random from point to point).
+  const bool next_x_side = u >= v;
+  const double corner = next_x_side ? h_next_x : h_next_y;
+  const double along = next_x_side ? u : v, across = next_x_side ? v : u;
+  return h00 + along * (corner - h00) + across * (h11 - corner);
 }
 
 Eigen::Vector2d TerrainMap::TileCenter(int level, int column) const {

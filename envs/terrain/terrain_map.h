@@ -60,6 +60,7 @@ class TerrainMap {
   std::vector<TerrainType> types_;
   double tile_size_ = 8.0;
   double resolution_ = 0.05;
+  double inv_resolution_ = 20.0;
   double border_ = 0.0;
   int cells_per_tile_ = 0;  // heightfield cells along a tile edge
   int border_cells_ = 0;
