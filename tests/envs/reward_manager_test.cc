@@ -185,10 +185,33 @@ TEST(RewardManager, RejectsUnknownNamesListingTheKnownOnes) {
   const ConfigError e = ErrorOf({Term("feet_slide", -0.1), Term("feet_air_tim", 0.25)});
   EXPECT_EQ(e.path(), "rewards.feet_air_tim");
   const std::string what = e.what();
-  EXPECT_NE(what.find("unknown reward term; known: "), std::string::npos) << what;
+  EXPECT_NE(what.find("unknown reward term 'feet_air_tim'"), std::string::npos) << what;
+  EXPECT_NE(what.find("known: "), std::string::npos) << what;
   for (const auto& [name, factory] : RewardRegistry()) {
     EXPECT_NE(what.find(name), std::string::npos) << name;
   }
+}
+
+TEST(RewardManager, OneTermTwiceUnderTwoNames) {
+  RewardTermConfig hips = Term("joint_deviation_hip", -0.1, {}, {{"joints", "hip_yaw,hip_roll"}});
+  hips.term = "joint_deviation";
+  RewardTermConfig arms = Term("joint_deviation_arms", -0.2, {}, {{"joints", "shoulder,elbow"}});
+  arms.term = "joint_deviation";
+  RewardManager manager({hips, arms}, MakeSetup());
+  EXPECT_EQ(manager.names(),
+            (std::vector<std::string>{"joint_deviation_hip", "joint_deviation_arms"}));
+  manager.Allocate(1);
+  RobotState s = MakeState();
+  s.joint_pos_rel.setConstant(0.5);
+  // 4 hip joints and 8 arm joints at 0.5 rad each.
+  EXPECT_NEAR(manager.Compute(0, s, 0.02), (-0.1 * 4 * 0.5 - 0.2 * 8 * 0.5) * 0.02, 1e-12);
+  EXPECT_NEAR(manager.episode_sums()(0, 0), -0.1 * 2.0 * 0.02, 1e-12);
+
+  // Errors name the instance: its parameters and its `term`.
+  hips.string_params["joints"] = "tail";
+  EXPECT_EQ(ErrorOf({hips}).path(), "rewards.joint_deviation_hip.joints");
+  arms.term = "joint_deviaton";
+  EXPECT_EQ(ErrorOf({arms}).path(), "rewards.joint_deviation_arms.term");
 }
 
 TEST(RewardManager, RejectsBadParametersAndWeights) {
