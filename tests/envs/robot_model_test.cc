@@ -64,7 +64,7 @@ constexpr std::array<JointSpec, kNumJoints> kJoints = {{
 // Stance-hold gains for standing without a policy: the training gains except knees and ankles.
 // With feet flat, the ankles must be stiffer than the gravity stiffness m g h of the whole body
 // (~210 N m / rad for two ankles; the training ankles give 2 x 40), and the bent knees carry a
-// nearly neutral sagittal mode that the training knees (150) leave unstable (docs/robot.md).
+// nearly neutral sagittal mode that the training knees (150) leave undamped (docs/robot.md).
 constexpr double kHoldKneeKp = 400, kHoldKneeKd = 10;
 constexpr double kHoldAnkleKp = 300, kHoldAnkleKd = 10;
 
