@@ -21,9 +21,12 @@ RewardManager::RewardManager(const std::vector<RewardTermConfig>& configs,
     const RewardTermConfig& config = configs[i];
     const std::string path = "rewards." + config.name;
     // Names are checked even for zero weights: a misspelt term must never pass silently.
-    auto it = registry.find(config.name);
+    // `term` names the registry entry when one term is configured twice under two names.
+    const std::string& entry = config.term.empty() ? config.name : config.term;
+    auto it = registry.find(entry);
     if (it == registry.end()) {
-      throw ConfigError(path, "unknown reward term; known: " + KnownTerms());
+      throw ConfigError(config.term.empty() ? path : path + ".term",
+                        "unknown reward term '" + entry + "'; known: " + KnownTerms());
     }
     for (size_t j = 0; j < i; ++j) {
       if (configs[j].name == config.name) throw ConfigError(path, "duplicate reward term");
