@@ -109,7 +109,8 @@ struct CommandConfig {
 };
 
 struct RewardTermConfig {
-  std::string name;
+  std::string name;   // unique name in the config (logging key)
+  std::string term;   // registry entry; empty = same as name (lets one term appear twice)
   double weight = 0.0;
   std::map<std::string, double> params;            // numeric parameters
   std::map<std::string, std::string> string_params;  // e.g. joint-name patterns
@@ -118,7 +119,8 @@ struct RewardTermConfig {
 struct ObservationTermConfig {
   std::string name;
   double scale = 1.0;
-  double noise = 0.0;  // uniform noise half-width, added after scaling
+  double noise = 0.0;  // uniform noise half-width in the term's own units (added before clip
+                       // and scale, as in Isaac Lab)
   double clip = 100.0;
 };
 

@@ -1,0 +1,49 @@
+#include "app/cli.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "app/commands/command.h"
+#include "envs/env_config.h"
+
+namespace hmloco::app {
+namespace {
+
+// OpenMP's default spin-waiting collapses a synchronous step loop when the host gives fewer
+// cores than threads (DESIGN.md: 31k -> 1k steps/s). libgomp reads OMP_WAIT_POLICY when it is
+// loaded, before main, so set it and re-execute once if the user did not choose a policy.
+void EnsurePassiveOpenMpWait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy
+}
+
+}  // namespace
+
+int RunCli(int argc, char** argv) {
+  EnsurePassiveOpenMpWait(argv);
+  CLI::App app{"hmloco: terrain-aware humanoid locomotion on MuJoCo"};
+  app.require_subcommand(1);
+  AddEnvInfoCommand(app);
+  AddBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const ConfigFileError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const ConfigError& e) {
+    spdlog::error("config: {}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace hmloco::app

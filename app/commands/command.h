@@ -1,0 +1,28 @@
+// What every subcommand shares: registration into the CLI, and the --config/--set options.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/config/app_config.h"
+
+namespace hmloco::app {
+
+struct ConfigOptions {
+  std::string config;
+  std::vector<std::string> overrides;  // --set dotted.key=value
+  // Loads the config (defaults when --config is absent).
+  AppConfig Load() const;
+};
+
+// Adds --config FILE and --set KEY=VALUE (repeatable) to a subcommand.
+void AddConfigOptions(CLI::App* command, ConfigOptions* options, const std::string& default_path);
+
+// Each subcommand file defines one of these; cli.cc lists them.
+void AddEnvInfoCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
+void AddBenchEnvCommand(CLI::App& bench);
+
+}  // namespace hmloco::app

@@ -1,0 +1,43 @@
+#include "envs/mdp/terrain_curriculum.h"
+
+#include <algorithm>
+
+namespace hmloco {
+
+TerrainCurriculum::TerrainCurriculum(const TerrainMap& terrain, const TerrainConfig& config,
+                                     int num_envs)
+    : terrain_(terrain),
+      enabled_(config.curriculum && !terrain.is_plane()),
+      max_init_level_(std::clamp(config.max_init_level, 0, terrain.num_levels() - 1)),
+      levels_(num_envs, 0),
+      columns_(num_envs, 0) {
+  if (config.max_init_level < 0) {
+    throw ConfigError("terrain.max_init_level", "must be >= 0");
+  }
+  for (int i = 0; i < num_envs; ++i) columns_[i] = i % std::max(1, terrain.num_types());
+}
+
+void TerrainCurriculum::Init(int env, Rng* rng) {
+  if (terrain_.is_plane()) return;
+  levels_[env] = enabled_ ? rng->UniformInt(max_init_level_ + 1)
+                          : rng->UniformInt(terrain_.num_levels());
+}
+
+void TerrainCurriculum::Update(int env, double distance, double command_speed,
+                               double episode_length_s, Rng* rng) {
+  if (!enabled_) return;
+  const bool up = distance > 0.5 * terrain_.tile_size();
+  const bool down = !up && distance < 0.5 * command_speed * episode_length_s;
+  int level = levels_[env] + (up ? 1 : 0) - (down ? 1 : 0);
+  if (level >= terrain_.num_levels()) level = rng->UniformInt(terrain_.num_levels());
+  levels_[env] = std::max(0, level);
+}
+
+double TerrainCurriculum::MeanLevel() const {
+  if (levels_.empty()) return 0.0;
+  double sum = 0.0;
+  for (int l : levels_) sum += l;
+  return sum / levels_.size();
+}
+
+}  // namespace hmloco
