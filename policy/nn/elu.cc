@@ -8,8 +8,8 @@ const Matrix& Elu::Forward(const Matrix& x) {
   // Branch-free so Eigen vectorizes: for x > 0 the exp term is exp(0) - 1 = 0. exp, not expm1:
   // Eigen 3.4 has no packet expm1, which made the layer ~10x slower; the absolute error of
   // exp(x) - 1 near 0 is one ulp of 1, below what a network resolves.
-  output_.array() = x.array().cwiseMax(Scalar(0)) +
-                    alpha_ * (x.array().cwiseMin(Scalar(0)).exp() - Scalar(1));
+  output_.array() =
+      x.array().cwiseMax(Scalar(0)) + alpha_ * (x.array().cwiseMin(Scalar(0)).exp() - Scalar(1));
   return output_;
 }
 

@@ -230,8 +230,7 @@ bool HasAttribute(const H5::H5Object& object, const std::string& name) {
   return object.attrExists(name);
 }
 
-void WriteStringAttribute(H5::H5Object& object, const std::string& name,
-                          const std::string& value) {
+void WriteStringAttribute(H5::H5Object& object, const std::string& name, const std::string& value) {
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
   type.setCset(H5T_CSET_UTF8);
   ReplaceAttribute(object, name, type).write(type, value);
@@ -243,8 +242,7 @@ void WriteDoubleAttribute(H5::H5Object& object, const std::string& name, double 
 }
 
 void WriteIntAttribute(H5::H5Object& object, const std::string& name, int64_t value) {
-  ReplaceAttribute(object, name, H5::PredType::STD_I64LE)
-      .write(H5::PredType::NATIVE_INT64, &value);
+  ReplaceAttribute(object, name, H5::PredType::STD_I64LE).write(H5::PredType::NATIVE_INT64, &value);
 }
 
 std::string ReadStringAttribute(const H5::H5Object& object, const std::string& name,

@@ -6,8 +6,8 @@ namespace hmloco::nn {
 inline namespace HMLOCO_NN_NAMESPACE {
 
 LayerNorm::LayerNorm(int dim, double eps) : eps_(static_cast<Scalar>(eps)) {
-  if (dim <= 0) throw std::invalid_argument("LayerNorm: dim must be positive, got " +
-                                            std::to_string(dim));
+  if (dim <= 0)
+    throw std::invalid_argument("LayerNorm: dim must be positive, got " + std::to_string(dim));
   gain_.setOnes(dim, 1);
   bias_.setZero(dim, 1);
   gain_grad_.setZero(dim, 1);
@@ -26,12 +26,11 @@ const Matrix& LayerNorm::Forward(const Matrix& x) {
   // Two passes (mean, then centered variance) for accuracy in float.
   inv_std_.noalias() = x.colwise().sum() * inv_dim;  // mean, for now
   x_hat_.noalias() = x - inv_std_.replicate(x.rows(), 1);
-  inv_std_.array() =
-      (x_hat_.array().square().colwise().sum() * inv_dim + eps_).rsqrt();
+  inv_std_.array() = (x_hat_.array().square().colwise().sum() * inv_dim + eps_).rsqrt();
   x_hat_.array().rowwise() *= inv_std_.row(0).array();
   output_.resize(x.rows(), n);
-  output_.array() = (x_hat_.array().colwise() * gain_.col(0).array()).colwise() +
-                    bias_.col(0).array();
+  output_.array() =
+      (x_hat_.array().colwise() * gain_.col(0).array()).colwise() + bias_.col(0).array();
   return output_;
 }
 
@@ -48,8 +47,7 @@ const Matrix& LayerNorm::Backward(const Matrix& grad_out) {
   mean_b_.array() = (grad_x_hat_.array() * x_hat_.array()).colwise().sum() * inv_dim;
   // dx = inv_std * (dx_hat - mean(dx_hat) - x_hat * mean(dx_hat * x_hat))
   grad_input_.resize(grad_out.rows(), n);
-  grad_input_.array() = grad_x_hat_.array() -
-                        mean_a_.replicate(grad_out.rows(), 1).array() -
+  grad_input_.array() = grad_x_hat_.array() - mean_a_.replicate(grad_out.rows(), 1).array() -
                         x_hat_.array() * mean_b_.replicate(grad_out.rows(), 1).array();
   grad_input_.array().rowwise() *= inv_std_.row(0).array();
   return grad_input_;

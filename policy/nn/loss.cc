@@ -50,8 +50,7 @@ double HuberLoss(const Matrix& pred, const Matrix& target, double delta, Matrix*
     grad->array() = diff.cwiseMax(-d).cwiseMin(d) * inv_n;
   }
   const auto abs = diff.abs();
-  const auto loss =
-      (abs <= d).select(Scalar(0.5) * diff.square(), d * (abs - Scalar(0.5) * d));
+  const auto loss = (abs <= d).select(Scalar(0.5) * diff.square(), d * (abs - Scalar(0.5) * d));
   return static_cast<double>(loss.sum()) / static_cast<double>(pred.size());
 }
 

@@ -18,8 +18,8 @@ Mlp::Mlp(int in_dim, const std::vector<int>& hidden_dims, int out_dim,
   dims.push_back(out_dim);
   for (size_t i = 0; i < dims.size(); ++i) {
     if (dims[i] <= 0) {
-      throw std::invalid_argument("Mlp: layer size " + std::to_string(i) + " must be positive, got " +
-                                  std::to_string(dims[i]));
+      throw std::invalid_argument("Mlp: layer size " + std::to_string(i) +
+                                  " must be positive, got " + std::to_string(dims[i]));
     }
   }
   for (size_t i = 0; i + 1 < dims.size(); ++i) {

@@ -21,8 +21,8 @@
 namespace hmloco::nn::testing {
 
 struct GradError {
-  std::string name;       // "input" or the parameter name
-  double rel_error = 0;   // tensor-wise relative error
+  std::string name;      // "input" or the parameter name
+  double rel_error = 0;  // tensor-wise relative error
   double analytic_norm = 0;
 };
 

@@ -1,8 +1,9 @@
 // HDF5 parameter I/O: round trips, the on-disk layout h5py sees, and the load errors.
-#include <gtest/gtest.h>
-#include <unistd.h>
+#include "policy/nn/hdf5_io.h"
 
 #include <H5Cpp.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <random>
@@ -10,7 +11,6 @@
 #include <string>
 
 #include "policy/nn/adam.h"
-#include "policy/nn/hdf5_io.h"
 #include "policy/nn/layer_norm.h"
 #include "policy/nn/linear.h"
 #include "policy/nn/mlp.h"
@@ -103,7 +103,7 @@ TEST_F(Hdf5IoTest, WrongShapeNamesFileDatasetAndShapes) {
   const std::string error = Load(other);
   EXPECT_TRUE(Contains(error, path_)) << error;
   EXPECT_TRUE(Contains(error, "/actor/0.weight")) << error;
-  EXPECT_TRUE(Contains(error, "(8, 4)")) << error;     // found
+  EXPECT_TRUE(Contains(error, "(8, 4)")) << error;  // found
   EXPECT_TRUE(Contains(error, "expected (6, 4)")) << error;
   EXPECT_EQ(other.linear_layers()[0]->weight(), before);  // nothing half-loaded
 }
@@ -208,8 +208,7 @@ TEST_F(Hdf5IoTest, OptimizerStateRoundTripContinuesIdentically) {
   // An Adam cannot take AdamW state.
   Adam plain(b.Parameters());
   H5::H5File file(path_, H5F_ACC_RDONLY);
-  EXPECT_THROW(LoadOptimizerState(file.openGroup("optimizer"), plain, path_),
-               std::runtime_error);
+  EXPECT_THROW(LoadOptimizerState(file.openGroup("optimizer"), plain, path_), std::runtime_error);
 }
 
 }  // namespace

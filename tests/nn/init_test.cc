@@ -1,10 +1,11 @@
 // Orthogonal initialization: orthonormal rows/columns scaled by the gain, zero bias, seeded.
+#include "policy/nn/init.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "policy/nn/init.h"
 #include "policy/nn/linear.h"
 #include "policy/nn/mlp.h"
 

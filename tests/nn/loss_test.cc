@@ -1,11 +1,12 @@
 // Losses: values on hand-computed cases and finite-difference gradients (central differences,
 // h = 1e-6, relative error < 1e-7 in double; L1/Huber evaluated away from their kinks).
+#include "policy/nn/loss.h"
+
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <random>
 
-#include "policy/nn/loss.h"
 #include "tests/nn/grad_check.h"
 
 namespace hmloco::nn {
