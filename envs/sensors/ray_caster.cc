@@ -12,17 +12,26 @@ bool VisibleToRays(const mjModel* m, int g) {
   return mat >= 0 ? m->mat_rgba[4 * mat + 3] != 0 : m->geom_rgba[4 * g + 3] != 0;
 }
 
-// True if the body-frame point p is inside the primitive geom g (its pose relative to its body):
-// for a convex shape, rays from an inside point hit the surface in both directions.
-bool ContainsPoint(const mjModel* m, int g, const mjtNum p[3]) {
+// True if the body-frame point p lies inside the primitive geom g (its pose relative to its
+// body) grown by `clearance`: for a convex shape, rays from an inside point hit the surface in
+// both directions. Boxes and cylinders grow by clearance on every half-size (slightly more than a
+// rounded offset at the corners, which only widens the housing).
+bool ContainsPoint(const mjModel* m, int g, const mjtNum p[3], double clearance) {
   const int type = m->geom_type[g];
   if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD || type == mjGEOM_MESH) return false;
   mjtNum mat[9];
   mju_quat2Mat(mat, m->geom_quat + 4 * g);
+  mjtNum size[3];
+  mju_copy3(size, m->geom_size + 3 * g);
+  if (type == mjGEOM_SPHERE || type == mjGEOM_CAPSULE) {
+    size[0] += clearance;  // capsule: radius only, the caps grow with it
+  } else {
+    for (mjtNum& s : size) s += clearance;
+  }
   const mjtNum dir[3] = {0.267261, 0.534522, 0.801784};
   const mjtNum back[3] = {-dir[0], -dir[1], -dir[2]};
-  return mju_rayGeom(m->geom_pos + 3 * g, mat, m->geom_size + 3 * g, p, dir, type) >= 0 &&
-         mju_rayGeom(m->geom_pos + 3 * g, mat, m->geom_size + 3 * g, p, back, type) >= 0;
+  return mju_rayGeom(m->geom_pos + 3 * g, mat, size, p, dir, type) >= 0 &&
+         mju_rayGeom(m->geom_pos + 3 * g, mat, size, p, back, type) >= 0;
 }
 
 }  // namespace
@@ -46,7 +55,7 @@ RayCaster::RayCaster(const mjModel* m, std::shared_ptr<const TerrainGrid> terrai
     const int group = std::clamp(m->geom_group[g], 0, mjNGROUP - 1);
     if (!geomgroup_[group] || !VisibleToRays(m, g)) continue;
     if (m->geom_type[g] == mjGEOM_PLANE || m->geom_type[g] == mjGEOM_HFIELD) continue;
-    if (m->geom_bodyid[g] == mount_body && ContainsPoint(m, g, p)) {
+    if (m->geom_bodyid[g] == mount_body && ContainsPoint(m, g, p, config.housing_clearance)) {
       excluded_geoms_.push_back(g);
       continue;
     }

@@ -60,6 +60,10 @@ void ValidateRayConfig(const SensorRayConfig& config, const std::string& prefix)
                             std::to_string(group));
     }
   }
+  if (!(config.housing_clearance >= 0.0) || !std::isfinite(config.housing_clearance)) {
+    throw ConfigError(prefix + ".rays.housing_clearance",
+                      "must be >= 0, got " + Str(config.housing_clearance));
+  }
   if (config.terrain_geom.empty()) {
     throw ConfigError(prefix + ".rays.terrain_geom", "must not be empty");
   }

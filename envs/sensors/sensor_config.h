@@ -22,10 +22,12 @@ struct SensorMountConfig {
 
 // Geoms of the robot the rays can hit: the robot's geoms (body != world) whose group is listed,
 // visible as mj_ray sees them (rgba alpha > 0). Geoms of the mount body that contain the sensor
-// origin at the reference pose (the housing the sensor sits in) are never hit.
+// origin, or pass within housing_clearance of it, are the housing the sensor sits in and are
+// never hit (on the G1 the LiDAR sits inside the head sphere, 6 mm above the neck capsule).
 struct SensorRayConfig {
   std::vector<int> robot_geom_groups = {1};  // 1 = robot visual geoms (assets/g1/g1.xml)
   std::string terrain_geom = "terrain";      // plane or heightfield geom of the scene
+  double housing_clearance = 0.02;           // m
 };
 
 // A D435-like depth camera. The mount frame follows MuJoCo's camera convention: it looks along

@@ -3,6 +3,7 @@
 // blind zone and pattern, and config errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -290,11 +291,13 @@ TEST(DepthCamera, SeesTheRobotAndMatchesMjRayOnHeightfield) {
   ASSERT_TRUE(s.m);
   DepthCameraConfig config;
   DepthCamera camera(s.m.get(), s.grid, config);
-  EXPECT_TRUE(camera.caster().excluded_geoms().empty());  // the camera sits outside the head
+  // The camera sits 1 cm in front of the head sphere, within the housing clearance.
+  ASSERT_EQ(camera.caster().excluded_geoms().size(), 1u);
+  EXPECT_STREQ(mj_id2name(s.m.get(), mjOBJ_GEOM, camera.caster().excluded_geoms()[0]), "head");
   Eigen::MatrixXf depth, baseline;
   camera.Render(s.d.get(), &depth);
   camera.RenderMjRay(s.d.get(), &baseline);
-  // mj_ray excludes nothing here either, so both agree pixel for pixel.
+  // mj_ray excludes the head body, the same geoms, so both agree pixel for pixel.
   EXPECT_LT((depth - baseline).cwiseAbs().maxCoeff(), 1e-4);
   // The pixel looking at the hand's centre reads the depth of its near surface.
   const int hand = mj_name2id(s.m.get(), mjOBJ_GEOM, "hand");
@@ -356,6 +359,47 @@ TEST(Lidar, PlanePointsInFovBeyondBlindZoneAtAnalyticHeight) {
   Eigen::Matrix3Xf baseline;
   EXPECT_EQ(lidar.ScanMjRay(d.get(), 0, &baseline), count);
   EXPECT_LT((points.leftCols(count) - baseline.leftCols(count)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Lidar, G1HeadMountSeesTheFloorPastItsHousing) {
+  const MjModelPtr m(testing::LoadTestModel("tests/data/g1_plane.xml"));
+  ASSERT_TRUE(m);
+  MjDataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  auto grid =
+      std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
+  Lidar lidar(m.get(), grid, LidarConfig{});
+  // The site sits inside the head sphere and 6 mm above the neck capsule: both are housing.
+  std::vector<std::string> housing;
+  for (int g : lidar.caster().excluded_geoms()) {
+    housing.push_back(mj_id2name(m.get(), mjOBJ_GEOM, g) ? mj_id2name(m.get(), mjOBJ_GEOM, g) : "");
+  }
+  EXPECT_EQ(housing.size(), 2u);
+  EXPECT_NE(std::find(housing.begin(), housing.end(), "head"), housing.end());
+  EXPECT_TRUE(lidar.projection_from_sensor().isApprox(
+      Eigen::Matrix3d(Eigen::Vector3d(1, -1, -1).asDiagonal())));
+  Eigen::Matrix3Xf points;
+  const int count = lidar.Scan(d.get(), 0, &points);
+  mjtNum pos[3], mat[9];
+  lidar.mount().Pose(d.get(), pos, mat);
+  // Each return lies on the floor (world z = 0) or on the robot, nearer than the floor along its
+  // ray (the torso and shoulders below the head block some steep rays).
+  int floor = 0, body = 0;
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d p = points.col(k).cast<double>();
+    const double dz = mat[6] * p.x() + mat[7] * p.y() + mat[8] * p.z();
+    const double z = pos[2] + dz;
+    if (std::abs(z) < 1e-4) {
+      ++floor;
+    } else {
+      ASSERT_LT(dz, 0.0) << k;
+      ASSERT_LT(p.norm(), pos[2] * p.norm() / -dz) << k;  // floor distance along the ray
+      ASSERT_LT(p.norm(), 0.5) << k;
+      ++body;
+    }
+  }
+  EXPECT_GT(floor, 0.55 * lidar.points_per_frame());
+  EXPECT_GT(body, 0);
 }
 
 TEST(Lidar, BlindZoneDropsTheRobotsOwnNearGeoms) {
