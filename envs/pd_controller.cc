@@ -1,6 +1,7 @@
 #include "envs/pd_controller.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hmloco {
 
@@ -12,6 +13,7 @@ PdController::PdController(const mjModel* model, const RobotConfig& robot)
   kp_.resize(n);
   kd_.resize(n);
   torque_limit_.resize(n);
+  inv_gear_.resize(n);
   for (int i = 0; i < n; ++i) {
     const JointConfig& j = robot.joints[i];
     const std::string path = "robot.joints[" + std::to_string(i) + "]";
@@ -32,9 +34,15 @@ PdController::PdController(const mjModel* model, const RobotConfig& robot)
     default_pos_[i] = j.default_pos;
     kp_[i] = j.kp;
     kd_[i] = j.kd;
+    // The motor exerts gear * ctrl on the joint: the joint-torque limit is gear * ctrlrange.
+    const double gear = model->actuator_gear[6 * act_id];
+    if (std::abs(gear) < 1e-12) {
+      throw ConfigError(path + ".name", "actuator '" + j.name + "' has gear 0");
+    }
+    inv_gear_[i] = 1.0 / gear;
     const double hi = model->actuator_ctrllimited[act_id] ? model->actuator_ctrlrange[2 * act_id + 1]
                                                           : 1e9;
-    torque_limit_[i] = hi / std::max(1e-12, std::abs(model->actuator_gear[6 * act_id]));
+    torque_limit_[i] = hi * std::abs(gear);
   }
   if (action_scale_ <= 0) throw ConfigError("robot.action_scale", "must be positive");
 }
@@ -49,7 +57,7 @@ void PdController::Apply(const double* targets, mjData* d, double* torque_out) c
     const double qd = d->qvel[dof_adr_[i]];
     const double tau = std::clamp(kp_[i] * (targets[i] - q) - kd_[i] * qd, -torque_limit_[i],
                                   torque_limit_[i]);
-    d->ctrl[actuator_id_[i]] = tau;
+    d->ctrl[actuator_id_[i]] = tau * inv_gear_[i];
     if (torque_out) torque_out[i] = tau;
   }
 }

@@ -32,8 +32,8 @@ class PdController {
 
   // targets = default + action_scale * action, (num_joints).
   void Targets(const float* action, double* targets) const;
-  // Writes the clipped PD torques for `targets` into d->ctrl; `torque_out` (num_joints) may be
-  // null.
+  // Writes the clipped PD joint torques for `targets` into d->ctrl (as torque / gear);
+  // `torque_out` (num_joints, joint torques) may be null.
   void Apply(const double* targets, mjData* d, double* torque_out) const;
   // Sets the joints of d to the default pose (velocities zero); does not touch the free joint.
   void SetDefaultPose(mjData* d) const;
@@ -42,6 +42,7 @@ class PdController {
   std::vector<std::string> names_;
   std::vector<int> qpos_adr_, dof_adr_, actuator_id_;
   Eigen::VectorXd default_pos_, kp_, kd_, torque_limit_;  // (num_joints)
+  Eigen::VectorXd inv_gear_;  // (num_joints) 1 / actuator gear: ctrl = torque / gear
   double action_scale_ = 0.25;
 };
 
