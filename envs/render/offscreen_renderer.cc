@@ -27,7 +27,10 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderConfig& c
   mjv_defaultScene(&scene_);
   mjv_makeScene(model, &scene_, config.max_geoms);
   mjv_defaultOption(&option_);
-  for (int g = 0; g < mjNGROUP; ++g) option_.geomgroup[g] = (config.geom_groups >> g) & 1u;
+  for (int g = 0; g < mjNGROUP; ++g) {
+    option_.geomgroup[g] = (config.geom_groups >> g) & 1u;
+    option_.sitegroup[g] = (config.site_groups >> g) & 1u;
+  }
   scene_.flags[mjRND_SHADOW] = config.shadows;
   scene_.flags[mjRND_REFLECTION] = config.reflections;
   scene_.flags[mjRND_SKYBOX] = config.skybox;
