@@ -92,8 +92,6 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
                                 " samples cannot fill " +
                                 std::to_string(config_.num_mini_batches) + " minibatches");
   }
-  const float clip = static_cast<float>(config_.clip_param);
-  const AdaptiveLrConfig adaptive_lr = config_.AdaptiveLr();
   // The std is state-independent and unchanged since collection: snapshot it as "old".
   old_log_std_ = ac.log_std();
 
@@ -103,33 +101,13 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
     for (int k = 0; k < config_.num_mini_batches; ++k) {
       storage.Gather(permutation_.data() + static_cast<size_t>(k) * minibatch_size,
                      minibatch_size, &batch_);
-      ac.Evaluate(batch_.actor_obs, batch_.critic_obs, batch_.actions);
-
-      const double kl =
-          GaussianKlMean(batch_.old_action_mean, old_log_std_, ac.eval_action_mean(), ac.log_std());
-      if (config_.adaptive()) {
-        optimizer_->set_learning_rate(
-            AdaptLearningRate(optimizer_->learning_rate(), kl, adaptive_lr));
-      }
-
-      const SurrogateStats surrogate = ClippedSurrogate(
-          ac.eval_log_prob(), batch_.old_log_prob, batch_.advantages, clip, &grad_log_prob_);
-      const double value_loss = ValueLoss(ac.eval_values(), batch_.old_values, batch_.returns,
-                                          clip, config_.use_clipped_value_loss, &grad_values_);
-      grad_values_ *= static_cast<float>(config_.value_loss_coef);
-      const double entropy = ac.Entropy();
-
-      // loss = surrogate + c_v value_loss - c_e entropy
-      ac.ZeroGrad();
-      ac.Backward(grad_log_prob_, grad_values_, -config_.entropy_coef);
-      stats.grad_norm += nn::ClipGradNorm(params_, config_.max_grad_norm);
-      optimizer_->Step();
-
-      stats.surrogate_loss += surrogate.loss;
-      stats.value_loss += value_loss;
-      stats.entropy += entropy;
-      stats.kl += kl;
-      stats.clip_fraction += surrogate.clip_fraction;
+      const MinibatchStats step = UpdateMinibatch(batch_, old_log_std_);
+      stats.surrogate_loss += step.surrogate_loss;
+      stats.value_loss += step.value_loss;
+      stats.entropy += step.entropy;
+      stats.kl += step.kl;
+      stats.clip_fraction += step.clip_fraction;
+      stats.grad_norm += step.grad_norm;
       ++stats.num_minibatch_updates;
     }
   }
@@ -142,6 +120,34 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
   stats.grad_norm /= n;
   stats.learning_rate = optimizer_->learning_rate();
   stats.action_std = ac.MeanActionStd();
+  return stats;
+}
+
+MinibatchStats Ppo::UpdateMinibatch(const Minibatch& batch, const Eigen::MatrixXf& old_log_std) {
+  ActorCritic& ac = *actor_critic_;
+  const float clip = static_cast<float>(config_.clip_param);
+  MinibatchStats stats;
+  ac.Evaluate(batch.actor_obs, batch.critic_obs, batch.actions);
+  stats.kl = GaussianKlMean(batch.old_action_mean, old_log_std, ac.eval_action_mean(),
+                            ac.log_std());
+  if (config_.adaptive()) {
+    optimizer_->set_learning_rate(
+        AdaptLearningRate(optimizer_->learning_rate(), stats.kl, config_.AdaptiveLr()));
+  }
+  const SurrogateStats surrogate = ClippedSurrogate(ac.eval_log_prob(), batch.old_log_prob,
+                                                    batch.advantages, clip, &grad_log_prob_);
+  stats.surrogate_loss = surrogate.loss;
+  stats.clip_fraction = surrogate.clip_fraction;
+  stats.value_loss = ValueLoss(ac.eval_values(), batch.old_values, batch.returns, clip,
+                               config_.use_clipped_value_loss, &grad_values_);
+  grad_values_ *= static_cast<float>(config_.value_loss_coef);
+  stats.entropy = ac.Entropy();
+
+  // loss = surrogate + c_v value_loss - c_e entropy
+  ac.ZeroGrad();
+  ac.Backward(grad_log_prob_, grad_values_, -config_.entropy_coef);
+  stats.grad_norm = nn::ClipGradNorm(params_, config_.max_grad_norm);
+  optimizer_->Step();
   return stats;
 }
 

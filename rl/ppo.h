@@ -55,6 +55,16 @@ struct PpoStats {
   int num_minibatch_updates = 0;
 };
 
+// One minibatch step's figures.
+struct MinibatchStats {
+  double surrogate_loss = 0.0;
+  double value_loss = 0.0;
+  double entropy = 0.0;
+  double kl = 0.0;
+  double clip_fraction = 0.0;
+  double grad_norm = 0.0;  // before clipping
+};
+
 class Ppo {
  public:
   // The actor-critic must outlive the Ppo; the optimizer holds its parameters.
@@ -65,6 +75,10 @@ class Ppo {
   void ComputeReturns(const Eigen::MatrixXf& last_critic_obs, RolloutStorage* storage);
   // num_learning_epochs x num_mini_batches steps over the storage's samples, shuffled with rng.
   PpoStats Update(const RolloutStorage& storage, std::mt19937_64& rng);
+  // One gradient step on a gathered minibatch: KL-adapt the lr (adaptive schedule), loss,
+  // backward, gradient clipping, Adam. old_log_std (action_dim x 1) is the policy's log-std at
+  // collection. Update calls this for every minibatch; public for benchmarks.
+  MinibatchStats UpdateMinibatch(const Minibatch& batch, const Eigen::MatrixXf& old_log_std);
 
   double learning_rate() const { return optimizer_->learning_rate(); }
   void set_learning_rate(double lr) { optimizer_->set_learning_rate(lr); }
