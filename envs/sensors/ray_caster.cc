@@ -118,10 +118,12 @@ double RayCaster::Cast(const mjtNum dir[3], double max_dist) const {
   return hit ? best : -1.0;
 }
 
-double RayCaster::CastMjRay(const mjtNum dir[3], double max_dist) const {
+double RayCaster::CastMjRay(const mjtNum dir[3], double max_dist, int* geom_id) const {
   int geom = -1;
   const mjtNum t = mj_ray(m_, d_, origin_, dir, geomgroup_.data(), 1, mj_ray_body_exclude_, &geom);
-  return (t >= 0 && t <= max_dist) ? t : -1.0;
+  const bool hit = t >= 0 && t <= max_dist;
+  if (geom_id) *geom_id = hit ? geom : -1;
+  return hit ? t : -1.0;
 }
 
 }  // namespace hmloco

@@ -37,7 +37,8 @@ class RayCaster {
   double Cast(const mjtNum dir[3], double max_dist) const;
   // The same with mj_ray over the whole scene (same geom groups; bodyexclude = the mount body when
   // housing geoms are excluded, else -1), for the benchmark and the agreement tests.
-  double CastMjRay(const mjtNum dir[3], double max_dist) const;
+  // geom_id (optional) receives mj_ray's hit geom, -1 for none.
+  double CastMjRay(const mjtNum dir[3], double max_dist, int* geom_id = nullptr) const;
 
   int terrain_geom() const { return terrain_geom_; }
   const std::vector<int>& robot_geoms() const { return robot_geoms_; }

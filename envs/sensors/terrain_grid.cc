@@ -158,7 +158,10 @@ double TerrainGrid::IntersectGrid(const mjtNum origin[3], const mjtNum dir[3],
   double t0 = 0.0, t1 = max_dist;
   if (!ClipSlab(u0, du, 0.0, ncol_ - 1, &t0, &t1)) return -1.0;
   if (!ClipSlab(v0, dv, 0.0, nrow_ - 1, &t0, &t1)) return -1.0;
-  if (!ClipSlab(oz, dz, zmin_, zmax_, &t0, &t1)) return -1.0;
+  // A margin keeps a ray that meets the highest (or lowest) surface exactly at its height from
+  // being clipped just before the crossing.
+  constexpr double kMargin = 1e-6;
+  if (!ClipSlab(oz, dz, zmin_ - kMargin, zmax_ + kMargin, &t0, &t1)) return -1.0;
 
   double hit = -1.0;
   const auto visit_cell = [&](int c, int r, double ta, double tb) {
@@ -166,7 +169,7 @@ double TerrainGrid::IntersectGrid(const mjtNum origin[3], const mjtNum dir[3],
     const float h00 = H(r, c), h10 = H(r, c + 1), h01 = H(r + 1, c), h11 = H(r + 1, c + 1);
     const float cmin = std::min(std::min(h00, h10), std::min(h01, h11));
     const float cmax = std::max(std::max(h00, h10), std::max(h01, h11));
-    if (std::min(za, zb) > cmax || std::max(za, zb) < cmin) return false;
+    if (std::min(za, zb) > cmax + kMargin || std::max(za, zb) < cmin - kMargin) return false;
     // Local cell coordinates fu(t) = fu0 + t du, fv(t) = fv0 + t dv; the diagonal fu = fv splits
     // the cell into triangle A (fu >= fv: corners 00, 11, 10) and B (corners 00, 11, 01).
     const double fu0 = u0 - c, fv0 = v0 - r;
@@ -200,7 +203,9 @@ double TerrainGrid::IntersectGrid(const mjtNum origin[3], const mjtNum dir[3],
   const auto visit_block = [&](int bc, int br, double ta, double tb) {
     const double za = oz + ta * dz, zb = oz + tb * dz;
     const size_t k = static_cast<size_t>(br) * nbcol_ + bc;
-    if (std::min(za, zb) > block_max_[k] || std::max(za, zb) < block_min_[k]) return false;
+    if (std::min(za, zb) > block_max_[k] + kMargin || std::max(za, zb) < block_min_[k] - kMargin) {
+      return false;
+    }
     const int c_lo = bc * kBlock, c_hi = std::min(c_lo + kBlock, ncol_ - 1) - 1;
     const int r_lo = br * kBlock, r_hi = std::min(r_lo + kBlock, nrow_ - 1) - 1;
     return WalkCells(u0, v0, du, dv, ta, tb, c_lo, c_hi, r_lo, r_hi, visit_cell);

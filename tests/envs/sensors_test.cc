@@ -120,6 +120,34 @@ TEST(TerrainGrid, AgreesWithMjRayOnHeightfield) {
   EXPECT_GT(shallow_hits, 300);
 }
 
+TEST(TerrainGrid, HitsThePlateauAtTheHighestHeight) {
+  // A plateau at the grid's maximum height: rays meeting it exactly at zmax must not be clipped.
+  SensorScene s;
+  ASSERT_TRUE(s.m);
+  const int g = mj_name2id(s.m.get(), mjOBJ_GEOM, "terrain");
+  const int h = s.m->geom_dataid[g];
+  const int nrow = s.m->hfield_nrow[h], ncol = s.m->hfield_ncol[h];
+  float* data = s.m->hfield_data + s.m->hfield_adr[h];
+  for (int r = 0; r < nrow; ++r) {
+    for (int c = 0; c < ncol; ++c) data[r * ncol + c] = c > ncol / 2 ? 1.0f : 0.3f;
+  }
+  const TerrainGrid grid(s.m.get(), g);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(0.5, 4.0), uy(-4, 4), uz(0.4, 2.0);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const mjtNum o[3] = {ux(rng), uy(rng), uz(rng)};
+    Eigen::Vector3d v = RandomUnit(rng);
+    v.z() = -std::abs(v.z());
+    const mjtNum dir[3] = {v.x(), v.y(), v.z()};
+    const double theirs = mj_rayHfield(s.m.get(), s.d.get(), g, o, dir);
+    if (theirs < 0 || OnOutline(o[0] + theirs * dir[0], o[1] + theirs * dir[1], 5.0, 5.0)) continue;
+    ++hits;
+    ASSERT_NEAR(grid.Intersect(o, dir, 100.0), theirs, 1e-6) << i;
+  }
+  EXPECT_GT(hits, 1000);
+}
+
 TEST(TerrainGrid, MaxDistanceAndVerticalRays) {
   SensorScene s;
   ASSERT_TRUE(s.m);
