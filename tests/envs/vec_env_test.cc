@@ -459,6 +459,64 @@ TEST(VecEnvStability, ZeroActionsOnAPlaneRaiseNoMujocoWarnings) {
   EXPECT_LE(dones, 3 * env.num_envs());
 }
 
+TEST(VecEnvBenchmarkBaseline, PhysicsOnlyStepsTheSamePhysicsAndNothingElse) {
+  EnvConfig config = SmallEnvConfig();
+  VecEnv full(config), physics(config);
+  full.Reset();
+  physics.Reset();
+  const Eigen::MatrixXf obs = physics.policy_obs();
+  const EnvSpec& spec = physics.spec();
+  Rng rng(9);
+  for (int s = 1; s <= 5; ++s) {
+    const Eigen::MatrixXf actions = RandomActions(&rng, full.action_dim(), full.num_envs());
+    full.Step(actions);
+    physics.StepPhysicsOnly(actions);
+    ASSERT_EQ(full.dones().sum(), 0.0f);  // no reset yet: both ran the same substeps
+    for (int i = 0; i < config.num_envs; ++i) {
+      EXPECT_NEAR(physics.data(i)->time, s * spec.decimation * spec.physics_dt, 1e-12);
+      const mjModel* m = physics.model();
+      for (int k = 0; k < m->nq; ++k) ASSERT_EQ(physics.data(i)->qpos[k], full.data(i)->qpos[k]);
+      for (int k = 0; k < m->nu; ++k) ASSERT_EQ(physics.data(i)->ctrl[k], full.data(i)->ctrl[k]);
+    }
+  }
+  // Nothing but the physics: observations, state and timings stay as they were.
+  EXPECT_TRUE(physics.policy_obs() == obs);
+  EXPECT_EQ(physics.state(0).episode_step, 0);
+  EXPECT_EQ(physics.timings().steps, 0);
+  EXPECT_EQ(full.timings().steps, 5);
+  const StepTimings& t = full.timings();
+  for (double part : {t.physics, t.state, t.rewards, t.resets, t.heightmap, t.observations}) {
+    EXPECT_GE(part, 0.0);
+  }
+  full.ClearTimings();
+  EXPECT_EQ(full.timings().steps, 0);
+}
+
+TEST(VecEnvObservations, HistoryMultipliesTheGroupDimension) {
+  EnvConfig config = SmallEnvConfig();
+  config.num_envs = 2;
+  VecEnv one(config);
+  config.policy_obs.history = 3;
+  VecEnv three(config);
+  EXPECT_EQ(three.spec().policy_obs_dim, 3 * one.spec().policy_obs_dim);
+  EXPECT_EQ(three.spec().policy_slices.size(), 3 * one.spec().policy_slices.size());
+  EXPECT_EQ(three.spec().critic_obs_dim, one.spec().critic_obs_dim);
+  EXPECT_EQ(three.policy_obs().rows(), three.spec().policy_obs_dim);
+  three.Reset();
+  // After a reset all frames hold the first observation.
+  const int frame = one.spec().policy_obs_dim;
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(three.policy_obs().block(0, i, frame, 1) == three.policy_obs().block(frame, i, frame, 1));
+    EXPECT_TRUE(three.policy_obs().block(0, i, frame, 1) ==
+                three.policy_obs().block(2 * frame, i, frame, 1));
+  }
+  const Eigen::MatrixXf first = three.policy_obs();
+  three.Step(Eigen::MatrixXf::Zero(three.action_dim(), 2));
+  // The newest frame moved to the end; the previous newest is now the middle frame.
+  EXPECT_TRUE(three.policy_obs().middleRows(frame, frame) == first.bottomRows(frame));
+  EXPECT_FALSE(three.policy_obs().bottomRows(frame) == first.bottomRows(frame));
+}
+
 TEST(VecEnvConfig, InvalidSettingsNameTheirPath) {
   auto expect_path = [](EnvConfig c, const std::string& path) {
     try {
