@@ -49,10 +49,10 @@ class RangeImageProjector {
  private:
   RangeImageConfig config_;
   double el_min_ = 0.0, el_max_ = 0.0;  // rad
-  Eigen::MatrixXf range_;    // (height x width) output
-  Eigen::MatrixXf scratch_;  // (height x width) median output before swapping back
-  ByteImage mask_;           // (height x width) measured pixels
-  ByteImage has_value_;      // (height x width) measured or filled pixels
+  Eigen::MatrixXf range_;               // (height x width) output
+  Eigen::MatrixXf scratch_;             // (height x width) median output before swapping back
+  ByteImage mask_;                      // (height x width) measured pixels
+  ByteImage has_value_;                 // (height x width) measured or filled pixels
   NearestFill nearest_;
 };
 

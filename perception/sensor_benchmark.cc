@@ -61,7 +61,7 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
     const double t = grid->Intersect(pos, w, max_dist);
     return t < 0 ? 1e9 : std::abs(t - t_mj);
   };
-  Eigen::VectorXd depth_rays(camera.width() * camera.height());  // (pixels) strided mj_ray hits
+  Eigen::VectorXd depth_rays(camera.width() * camera.height());   // (pixels) strided mj_ray hits
   Eigen::VectorXi depth_geoms(camera.width() * camera.height());  // (pixels) their geoms
   Eigen::VectorXd lidar_rays(lidar.points_per_frame());           // (rays) strided mj_ray hits
   Eigen::VectorXi lidar_geoms(lidar.points_per_frame());          // (rays) their geoms
@@ -79,8 +79,8 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
   const int types = terrain.is_plane() ? 1 : terrain.num_types();
   int64_t frame_index = 0;
   for (int li = 0; li < levels; ++li) {
-    const int level = levels == 1 ? terrain.num_levels() - 1
-                                  : li * (terrain.num_levels() - 1) / (levels - 1);
+    const int level =
+        levels == 1 ? terrain.num_levels() - 1 : li * (terrain.num_levels() - 1) / (levels - 1);
     for (int type = 0; type < types; ++type) {
       // At the platform's edge looking along +x into the tile's features.
       mj_resetData(m.get(), d.get());
@@ -139,8 +139,9 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
           const mjtNum w[3] = {mat[0] * c[0] + mat[1] * c[1] + mat[2] * c[2],
                                mat[3] * c[0] + mat[4] * c[1] + mat[5] * c[2],
                                mat[6] * c[0] + mat[7] * c[1] + mat[8] * c[2]};
-          result.max_depth_diff = std::max(
-              result.max_depth_diff, terrain_diff(pos, w, depth_rays(casts), depth_geoms(casts), 1e9));
+          result.max_depth_diff =
+              std::max(result.max_depth_diff,
+                       terrain_diff(pos, w, depth_rays(casts), depth_geoms(casts), 1e9));
         }
         lidar.mount().Pose(d.get(), pos, mat);
         lidar.PatternDirections(frame_index, &lidar_dirs);

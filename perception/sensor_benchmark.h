@@ -12,31 +12,31 @@
 namespace hmloco {
 
 struct SensorBenchmarkOptions {
-  TerrainConfig terrain;   // default: the full curriculum grid (10 levels x 7 types, 8 m tiles)
-  RobotConfig robot;       // default: assets/g1/g1.xml
+  TerrainConfig terrain;  // default: the full curriculum grid (10 levels x 7 types, 8 m tiles)
+  RobotConfig robot;      // default: assets/g1/g1.xml
   SensorsConfig sensors;
-  int frames = 10;         // frames per placement for the fast path (and projection, noise)
+  int frames = 10;  // frames per placement for the fast path (and projection, noise)
   // mj_ray baseline: one frame per placement casting every baseline_stride-th ray, its time
   // scaled to the full frame (mj_ray costs 1-25 s per full frame on the curriculum grid).
   bool baseline = true;
   int baseline_stride = 16;
-  int levels = 3;          // placements: this many levels (spread over 0..num_levels-1) x types
+  int levels = 3;  // placements: this many levels (spread over 0..num_levels-1) x types
   unsigned seed = 0;
 };
 
 struct SensorBenchmarkResult {
-  double depth_ms = 0.0;          // one depth image (width x height rays), grid ray caster
-  double lidar_ms = 0.0;          // one LiDAR frame (points_per_frame rays), grid ray caster
-  double projection_ms = 0.0;     // projection + gap/nearest filling + medians of one frame
-  double depth_noise_ms = 0.0;    // DepthNoiseModel::Apply on one image
-  double lidar_noise_ms = 0.0;    // LidarNoiseModel::Apply on one frame
-  double depth_ms_mj_ray = 0.0;   // the same depth image by mj_ray per pixel
-  double lidar_ms_mj_ray = 0.0;   // the same LiDAR frame by mj_ray per ray
+  double depth_ms = 0.0;         // one depth image (width x height rays), grid ray caster
+  double lidar_ms = 0.0;         // one LiDAR frame (points_per_frame rays), grid ray caster
+  double projection_ms = 0.0;    // projection + gap/nearest filling + medians of one frame
+  double depth_noise_ms = 0.0;   // DepthNoiseModel::Apply on one image
+  double lidar_noise_ms = 0.0;   // LidarNoiseModel::Apply on one frame
+  double depth_ms_mj_ray = 0.0;  // the same depth image by mj_ray per pixel
+  double lidar_ms_mj_ray = 0.0;  // the same LiDAR frame by mj_ray per ray
   // Largest |grid walk - mj_ray| ray length (m) over the baseline's rays that mj_ray ends on the
   // terrain (1e9 if the grid walk missed one of them).
   double max_depth_diff = 0.0;
   double max_lidar_diff = 0.0;
-  double lidar_points = 0.0;      // mean returns per frame
+  double lidar_points = 0.0;  // mean returns per frame
   int placements = 0;
   int terrain_rows = 0, terrain_cols = 0;  // heightfield size
 };

@@ -34,7 +34,8 @@ void AddGaussianDepthNoise(double std, double max_range, Rng& rng, Eigen::Matrix
 
 void AddStereoDepthNoise(const DepthNoiseConfig& config, double max_range, Rng& rng,
                          Eigen::MatrixXf* depth) {
-  const double scale = config.stereo_subpixel / (StereoFocalPixels(config) * config.stereo_baseline);
+  const double scale =
+      config.stereo_subpixel / (StereoFocalPixels(config) * config.stereo_baseline);
   float* z = depth->data();
   for (Eigen::Index k = 0; k < depth->size(); ++k) {
     if (!Noisable(z[k], max_range)) continue;

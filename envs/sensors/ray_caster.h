@@ -22,7 +22,8 @@ class RayCaster {
   // Robot geoms: geoms not of the world body, in one of config.robot_geom_groups, visible to
   // mj_ray (alpha > 0), excluding those of `mount_body` within config.housing_clearance of
   // `origin_in_body` (the sensor's housing). Throws ConfigError(prefix + ".rays.terrain_geom",
-  // ...) if the terrain geom is missing. `terrain` must outlive the caster and describe m's terrain geom.
+  // ...) if the terrain geom is missing. `terrain` must outlive the caster and describe m's terrain
+  // geom.
   RayCaster(const mjModel* m, std::shared_ptr<const TerrainGrid> terrain,
             const SensorRayConfig& config, int mount_body, const Eigen::Vector3d& origin_in_body,
             const std::string& prefix);

@@ -55,9 +55,9 @@ void ValidateMountConfig(const SensorMountConfig& config, const std::string& pre
 void ValidateRayConfig(const SensorRayConfig& config, const std::string& prefix) {
   for (int group : config.robot_geom_groups) {
     if (group < 0 || group >= mjNGROUP) {
-      throw ConfigError(prefix + ".rays.robot_geom_groups",
-                        "groups are 0.." + std::to_string(mjNGROUP - 1) + ", got " +
-                            std::to_string(group));
+      throw ConfigError(
+          prefix + ".rays.robot_geom_groups",
+          "groups are 0.." + std::to_string(mjNGROUP - 1) + ", got " + std::to_string(group));
     }
   }
   if (!(config.housing_clearance >= 0.0) || !std::isfinite(config.housing_clearance)) {
@@ -83,9 +83,8 @@ void ValidateDepthCameraConfig(const DepthCameraConfig& config, const std::strin
   RequireNonNegative(config.min_range, prefix + ".min_range");
   RequirePositive(config.max_range, prefix + ".max_range");
   if (config.max_range <= config.min_range) {
-    throw ConfigError(prefix + ".max_range",
-                      "must exceed min_range (" + Str(config.min_range) + "), got " +
-                          Str(config.max_range));
+    throw ConfigError(prefix + ".max_range", "must exceed min_range (" + Str(config.min_range) +
+                                                 "), got " + Str(config.max_range));
   }
 }
 
@@ -121,8 +120,8 @@ void ValidateRangeImageConfig(const RangeImageConfig& config, const std::string&
   }
   RequireNonNegative(config.min_range, prefix + ".min_range");
   if (!(config.max_range > config.min_range) || !std::isfinite(config.max_range)) {
-    throw ConfigError(prefix + ".max_range", "must be finite and exceed min_range, got " +
-                                                 Str(config.max_range));
+    throw ConfigError(prefix + ".max_range",
+                      "must be finite and exceed min_range, got " + Str(config.max_range));
   }
   if (config.max_row_gap < 0) throw ConfigError(prefix + ".max_row_gap", "must be >= 0");
   if (config.max_nearest_distance < 0) {

@@ -14,8 +14,8 @@ namespace hmloco {
 // A sensor's mount: a site or a camera of the model, plus an optional fixed offset expressed in
 // the mount frame (applied as T_world_sensor = T_world_mount * T_offset).
 struct SensorMountConfig {
-  std::string kind = "site";             // site | camera
-  std::string name;                      // MJCF site or camera name
+  std::string kind = "site";                         // site | camera
+  std::string name;                                  // MJCF site or camera name
   std::vector<double> pos_offset = {0.0, 0.0, 0.0};  // m, in the mount frame
   std::vector<double> rpy_offset = {0.0, 0.0, 0.0};  // rad, roll-pitch-yaw (x, y, z extrinsic)
 };
@@ -35,12 +35,12 @@ struct SensorRayConfig {
 struct DepthCameraConfig {
   SensorMountConfig mount = {"site", "depth_camera", {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   SensorRayConfig rays;
-  int width = 160;          // px
-  int height = 120;         // px
-  double hfov_deg = 75.0;   // D435 depth in 640x480 mode: ~75 x 62 deg
+  int width = 160;         // px
+  int height = 120;        // px
+  double hfov_deg = 75.0;  // D435 depth in 640x480 mode: ~75 x 62 deg
   double vfov_deg = 62.0;
-  double min_range = 0.1;   // m along the optical axis; nearer hits read 0 (invalid)
-  double max_range = 3.0;   // m along the optical axis; farther hits and misses read max_range
+  double min_range = 0.1;  // m along the optical axis; nearer hits read 0 (invalid)
+  double max_range = 3.0;  // m along the optical axis; farther hits and misses read max_range
 };
 
 // A Livox MID-360-like LiDAR. The sensor frame is the mount frame (x forward, z the sensor's
@@ -52,9 +52,9 @@ struct LidarConfig {
   double frame_rate = 10.0;         // Hz (frames are indexed by the caller)
   double elevation_min_deg = -7.0;  // vertical FOV in the sensor frame
   double elevation_max_deg = 52.0;
-  double blind_zone = 0.1;          // m: nearer returns are dropped
-  double max_range = 40.0;          // m: farther returns are dropped (MID-360: 40 m @ 10 %)
-  unsigned seed = 0;                // phase of the scan pattern
+  double blind_zone = 0.1;  // m: nearer returns are dropped
+  double max_range = 40.0;  // m: farther returns are dropped (MID-360: 40 m @ 10 %)
+  unsigned seed = 0;        // phase of the scan pattern
 };
 
 // Spherical projection of a point cloud into a range image (perception/lidar_projection.h).
@@ -66,12 +66,12 @@ struct RangeImageConfig {
   int height = 40;                   // rows: elevation, row 0 = highest elevation
   double elevation_min_deg = -52.0;  // projection frame
   double elevation_max_deg = 7.0;
-  double min_range = 0.2;            // m: ranges clipped to [min_range, max_range]
+  double min_range = 0.2;  // m: ranges clipped to [min_range, max_range]
   double max_range = 3.0;
-  bool row_gap_fill = true;          // row-wise linear gap filling + 3x3 median
-  int max_row_gap = 4;               // longest gap (pixels) bridged by row filling
-  bool nearest_fill = true;          // nearest-neighbour filling + 3x3 median
-  int max_nearest_distance = 3;      // pixels (4-neighbour steps); farther pixels stay empty
+  bool row_gap_fill = true;      // row-wise linear gap filling + 3x3 median
+  int max_row_gap = 4;           // longest gap (pixels) bridged by row filling
+  bool nearest_fill = true;      // nearest-neighbour filling + 3x3 median
+  int max_nearest_distance = 3;  // pixels (4-neighbour steps); farther pixels stay empty
   // The medians smooth filled pixels only, so measured pixels keep their measured range; false
   // lets them smooth measured pixels too.
   bool median_keeps_measured = true;
@@ -82,16 +82,16 @@ struct RangeImageConfig {
 // Depth-image noise (perception/sensor_noise.h), applied in this order: stereo, Gaussian, edge
 // dropout, occlusion masks. Invalid pixels read 0.
 struct DepthNoiseConfig {
-  double gaussian_std = 0.01;       // m, per pixel
-  bool stereo = true;               // RMS_z = z^2 * subpixel / (f * baseline)
-  double stereo_baseline = 0.05;    // m (D435: 50 mm)
-  double stereo_subpixel = 0.08;    // px
-  int native_width = 640;           // px, native resolution the subpixel figure refers to
-  double native_hfov_deg = 75.0;    // f = (native_width / 2) / tan(hfov / 2)
+  double gaussian_std = 0.01;         // m, per pixel
+  bool stereo = true;                 // RMS_z = z^2 * subpixel / (f * baseline)
+  double stereo_baseline = 0.05;      // m (D435: 50 mm)
+  double stereo_subpixel = 0.08;      // px
+  int native_width = 640;             // px, native resolution the subpixel figure refers to
+  double native_hfov_deg = 75.0;      // f = (native_width / 2) / tan(hfov / 2)
   double occlusion_max_share = 0.03;  // each image: share ~ U(0, max) of pixels masked to 0
   int occlusion_max_blobs = 4;        // random ellipses making up the mask
-  double edge_threshold = 0.05;     // m: depth jump to a 4-neighbour that makes an edge pixel
-  double edge_dropout_prob = 0.2;   // probability an edge pixel reads 0
+  double edge_threshold = 0.05;       // m: depth jump to a 4-neighbour that makes an edge pixel
+  double edge_dropout_prob = 0.2;     // probability an edge pixel reads 0
 };
 
 // LiDAR point noise (perception/sensor_noise.h): range noise along each point's ray, then

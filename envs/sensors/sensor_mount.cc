@@ -21,17 +21,23 @@ SensorMount::SensorMount(const mjModel* m, const SensorMountConfig& config,
   const double cr = std::cos(config.rpy_offset[0]), sr = std::sin(config.rpy_offset[0]);
   const double cp = std::cos(config.rpy_offset[1]), sp = std::sin(config.rpy_offset[1]);
   const double cy = std::cos(config.rpy_offset[2]), sy = std::sin(config.rpy_offset[2]);
-  const mjtNum r[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-                       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-                       -sp,     cp * sr,                cp * cr};
+  const mjtNum r[9] = {cy * cp,
+                       cy * sp * sr - sy * cr,
+                       cy * sp * cr + sy * sr,
+                       sy * cp,
+                       sy * sp * sr + cy * cr,
+                       sy * sp * cr - cy * sr,
+                       -sp,
+                       cp * sr,
+                       cp * cr};
   mju_copy(offset_mat_, r, 9);
   // Origin in the body frame: mount pos + mount rotation * offset.
   const mjtNum* mpos = is_camera_ ? m->cam_pos + 3 * id_ : m->site_pos + 3 * id_;
   const mjtNum* mquat = is_camera_ ? m->cam_quat + 4 * id_ : m->site_quat + 4 * id_;
   mjtNum rotated[3];
   mju_rotVecQuat(rotated, offset_pos_, mquat);
-  origin_in_body_ = Eigen::Vector3d(mpos[0] + rotated[0], mpos[1] + rotated[1],
-                                    mpos[2] + rotated[2]);
+  origin_in_body_ =
+      Eigen::Vector3d(mpos[0] + rotated[0], mpos[1] + rotated[1], mpos[2] + rotated[2]);
 }
 
 void SensorMount::Pose(const mjData* d, mjtNum pos[3], mjtNum mat[9]) const {

@@ -28,7 +28,7 @@ class SensorMount {
 
  private:
   bool is_camera_ = false;
-  int id_ = -1;       // site or camera id
+  int id_ = -1;  // site or camera id
   int body_id_ = -1;
   mjtNum offset_pos_[3] = {0, 0, 0};
   mjtNum offset_mat_[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // sensor axes in the mount frame

@@ -15,8 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // (i, j) clamped to [i_lo, i_hi] x [j_lo, j_hi]. Calls visit(i, j, t_enter, t_exit) in order of
 // t; stops early when visit returns true (and returns true).
 template <class Visit>
-bool WalkCells(double u0, double v0, double du, double dv, double t0, double t1, int i_lo,
-               int i_hi, int j_lo, int j_hi, Visit&& visit) {
+bool WalkCells(double u0, double v0, double du, double dv, double t0, double t1, int i_lo, int i_hi,
+               int j_lo, int j_hi, Visit&& visit) {
   const double u = u0 + t0 * du, v = v0 + t0 * dv;
   int i = std::clamp(static_cast<int>(std::floor(u)), i_lo, i_hi);
   int j = std::clamp(static_cast<int>(std::floor(v)), j_lo, j_hi);

@@ -2,6 +2,7 @@
 // robot-geom hits and exclusions, the depth camera against an analytic plane, the LiDAR's FOV,
 // blind zone and pattern, and config errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 #include "envs/scene.h"
 #include "envs/sensors/depth_camera.h"
@@ -79,8 +79,8 @@ MjModelPtr PlaneScene(double h, double pitch) {
     << "<body name=\"head\" pos=\"0 0 " << h << "\">"
     << "<camera name=\"depth_camera\" xyaxes=\"0 -1 0 " << std::sin(pitch) << " 0 "
     << std::cos(pitch) << "\"/>"
-    << "<site name=\"depth_camera\" xyaxes=\"0 -1 0 " << std::sin(pitch) << " 0 "
-    << std::cos(pitch) << "\"/>"
+    << "<site name=\"depth_camera\" xyaxes=\"0 -1 0 " << std::sin(pitch) << " 0 " << std::cos(pitch)
+    << "\"/>"
     << "<site name=\"lidar\" quat=\"0 1 0 0\"/></body></worldbody></mujoco>";
   return LoadXmlString(x.str(), "hmloco_sensor_plane_" + std::to_string(getpid()) + ".xml");
 }
@@ -106,7 +106,8 @@ TEST(TerrainGrid, AgreesWithMjRayOnHeightfield) {
     const mjtNum dir[3] = {v.x(), v.y(), v.z()};
     const double ours = s.grid->Intersect(o, dir, 100.0);
     const double theirs = mj_rayHfield(s.m.get(), s.d.get(), g, o, dir);
-    if (theirs >= 0 && OnOutline(o[0] + theirs * dir[0], o[1] + theirs * dir[1], 5.0, 5.0)) continue;
+    if (theirs >= 0 && OnOutline(o[0] + theirs * dir[0], o[1] + theirs * dir[1], 5.0, 5.0))
+      continue;
     ASSERT_EQ(ours >= 0, theirs >= 0) << "ray " << i << " ours " << ours << " mj " << theirs;
     if (ours < 0) continue;
     ++hits;
@@ -283,8 +284,7 @@ TEST(DepthCamera, PlaneGivesAnalyticDepthPerPixel) {
   const MjModelPtr m = PlaneScene(h, pitch);
   MjDataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
-  auto grid =
-      std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
+  auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
   for (const char* kind : {"site", "camera"}) {
     DepthCameraConfig config;
     config.mount.kind = kind;
@@ -355,8 +355,7 @@ TEST(Lidar, PlanePointsInFovBeyondBlindZoneAtAnalyticHeight) {
   const MjModelPtr m = PlaneScene(h, 0.5);
   MjDataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
-  auto grid =
-      std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
+  auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
   LidarConfig config;
   Lidar lidar(m.get(), grid, config);
   EXPECT_TRUE(lidar.projection_from_sensor().isApprox(
@@ -394,8 +393,7 @@ TEST(Lidar, G1HeadMountSeesTheFloorPastItsHousing) {
   ASSERT_TRUE(m);
   MjDataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
-  auto grid =
-      std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
+  auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
   Lidar lidar(m.get(), grid, LidarConfig{});
   // The site sits inside the head sphere and 6 mm above the neck capsule: both are housing.
   std::vector<std::string> housing;
