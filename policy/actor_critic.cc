@@ -26,7 +26,8 @@ void CheckRows(const char* what, const Eigen::MatrixXf& m, int rows) {
 void ActorCriticConfig::Validate() const {
   auto check_dims = [](const char* path, const std::vector<int>& dims) {
     for (int d : dims) {
-      if (d <= 0) throw ConfigError(path, "hidden sizes must be positive, got " + std::to_string(d));
+      if (d <= 0)
+        throw ConfigError(path, "hidden sizes must be positive, got " + std::to_string(d));
     }
   };
   check_dims("policy.actor_hidden_dims", actor_hidden_dims);
@@ -36,8 +37,8 @@ void ActorCriticConfig::Validate() const {
                       "unknown activation '" + activation + "' (elu, relu, tanh, identity)");
   }
   if (!(init_noise_std > 0.0) || !std::isfinite(init_noise_std)) {
-    throw ConfigError("policy.init_noise_std", "must be positive, got " +
-                                                   std::to_string(init_noise_std));
+    throw ConfigError("policy.init_noise_std",
+                      "must be positive, got " + std::to_string(init_noise_std));
   }
 }
 

@@ -56,10 +56,10 @@ class ActorCritic {
   // actions = mean + std * N(0, 1) with draws from rng in column-major order.
   void Act(const Eigen::MatrixXf& actor_obs, const Eigen::MatrixXf& critic_obs,
            std::mt19937_64& rng, bool update_normalizers = true);
-  const Eigen::MatrixXf& actions() const { return actions_; }          // (action_dim x batch)
-  const Eigen::MatrixXf& action_mean() const { return *action_mean_; }  // (action_dim x batch)
+  const Eigen::MatrixXf& actions() const { return actions_; }            // (action_dim x batch)
+  const Eigen::MatrixXf& action_mean() const { return *action_mean_; }   // (action_dim x batch)
   const Eigen::MatrixXf& actions_log_prob() const { return log_prob_; }  // (1 x batch)
-  const Eigen::MatrixXf& values() const { return *values_; }           // (1 x batch)
+  const Eigen::MatrixXf& values() const { return *values_; }             // (1 x batch)
   // The network inputs of the last Act / Value / ActInference: the normalized observations, or
   // the raw ones when normalization is off. Valid while those inputs are alive.
   const Eigen::MatrixXf& actor_input() const { return *actor_input_; }    // (actor_obs_dim x b)
@@ -73,9 +73,9 @@ class ActorCritic {
   // alive until Backward.
   void Evaluate(const Eigen::MatrixXf& actor_input, const Eigen::MatrixXf& critic_input,
                 const Eigen::MatrixXf& actions);
-  const Eigen::MatrixXf& eval_log_prob() const { return log_prob_; }      // (1 x batch)
+  const Eigen::MatrixXf& eval_log_prob() const { return log_prob_; }         // (1 x batch)
   const Eigen::MatrixXf& eval_action_mean() const { return *action_mean_; }  // (action_dim x b)
-  const Eigen::MatrixXf& eval_values() const { return *values_; }          // (1 x batch)
+  const Eigen::MatrixXf& eval_values() const { return *values_; }            // (1 x batch)
   // Per-sample entropy of the current distribution (state-independent std).
   double Entropy() const;
   // Accumulates into the parameter gradients the chain of dL/dlog_prob (1 x batch),

@@ -58,21 +58,20 @@ double GaussianKlMean(const GaussianMat<T>& old_mean, const GaussianMat<T>& old_
   const double constant = ((ls - old_ls) + (2.0 * old_ls).exp() * inv_2var - 0.5).sum();
   double sum_sq = 0.0;
   for (Eigen::Index b = 0; b < batch; ++b) {
-    sum_sq += ((old_mean.col(b) - mean.col(b)).template cast<double>().array().square() *
-               inv_2var)
-                  .sum();
+    sum_sq +=
+        ((old_mean.col(b) - mean.col(b)).template cast<double>().array().square() * inv_2var).sum();
   }
   return constant + sum_sq / static_cast<double>(batch);
 }
 
-#define HMLOCO_INSTANTIATE_GAUSSIAN(T)                                                         \
-  template void GaussianLogProb<T>(const GaussianMat<T>&, const GaussianMat<T>&,               \
-                                   const GaussianMat<T>&, GaussianMat<T>*);                    \
-  template void GaussianLogProbBackward<T>(const GaussianMat<T>&, const GaussianMat<T>&,       \
-                                           const GaussianMat<T>&, const GaussianMat<T>&,       \
-                                           GaussianMat<T>*, GaussianMat<T>*);                  \
-  template double GaussianEntropy<T>(const GaussianMat<T>&);                                   \
-  template double GaussianKlMean<T>(const GaussianMat<T>&, const GaussianMat<T>&,              \
+#define HMLOCO_INSTANTIATE_GAUSSIAN(T)                                                   \
+  template void GaussianLogProb<T>(const GaussianMat<T>&, const GaussianMat<T>&,         \
+                                   const GaussianMat<T>&, GaussianMat<T>*);              \
+  template void GaussianLogProbBackward<T>(const GaussianMat<T>&, const GaussianMat<T>&, \
+                                           const GaussianMat<T>&, const GaussianMat<T>&, \
+                                           GaussianMat<T>*, GaussianMat<T>*);            \
+  template double GaussianEntropy<T>(const GaussianMat<T>&);                             \
+  template double GaussianKlMean<T>(const GaussianMat<T>&, const GaussianMat<T>&,        \
                                     const GaussianMat<T>&, const GaussianMat<T>&);
 
 HMLOCO_INSTANTIATE_GAUSSIAN(float)

@@ -35,8 +35,8 @@ class ObservationNormalizer {
   double count_ = 0.0;
   double epsilon_ = 1e-2;
   double clip_ = 5.0;
-  Eigen::ArrayXf mean_f_, inv_std_f_;           // (dim) float copies for Normalize
-  Eigen::VectorXd batch_mean_, batch_m2_;       // (dim) Update scratch
+  Eigen::ArrayXf mean_f_, inv_std_f_;      // (dim) float copies for Normalize
+  Eigen::VectorXd batch_mean_, batch_m2_;  // (dim) Update scratch
 };
 
 }  // namespace hmloco

@@ -42,7 +42,8 @@ std::vector<int> ReadIntVector(const H5::Group& group, const std::string& name,
   if (!group.nameExists(name)) Fail(path, "missing dataset " + group.getObjName() + "/" + name);
   H5::DataSet ds = group.openDataSet(name);
   H5::DataSpace space = ds.getSpace();
-  if (space.getSimpleExtentNdims() != 1) Fail(path, group.getObjName() + "/" + name + " is not 1-D");
+  if (space.getSimpleExtentNdims() != 1)
+    Fail(path, group.getObjName() + "/" + name + " is not 1-D");
   hsize_t n = 0;
   space.getSimpleExtentDims(&n);
   std::vector<int> v(n);
@@ -82,8 +83,8 @@ std::vector<std::string> ReadStringList(const H5::DataSet& ds) {
 
 H5::Group OpenGroup(const H5::Group& parent, const std::string& name, const std::string& path) {
   if (!parent.nameExists(name)) {
-    Fail(path, "missing group " + parent.getObjName() +
-                   (parent.getObjName() == "/" ? "" : "/") + name);
+    Fail(path,
+         "missing group " + parent.getObjName() + (parent.getObjName() == "/" ? "" : "/") + name);
   }
   return parent.openGroup(name);
 }
@@ -251,8 +252,8 @@ void CheckSpecMatches(const PolicySpec& spec, const ActorCritic& ac, const std::
                    " in the checkpoint, expected " + DimsText(c.critic_hidden_dims));
   }
   if (spec.config.activation != c.activation) {
-    Fail(path, "policy.activation is '" + spec.config.activation + "' in the checkpoint, expected '" +
-                   c.activation + "'");
+    Fail(path, "policy.activation is '" + spec.config.activation +
+                   "' in the checkpoint, expected '" + c.activation + "'");
   }
   check_int("actor_obs_normalization", spec.config.actor_obs_normalization,
             c.actor_obs_normalization);
@@ -402,8 +403,8 @@ CheckpointInfo LoadCheckpoint(const std::string& path, ActorCritic* actor_critic
 
 std::unique_ptr<ActorCritic> LoadPolicy(const std::string& path, CheckpointInfo* info) {
   const PolicySpec spec = ReadPolicySpec(path);
-  auto ac = std::make_unique<ActorCritic>(spec.actor_obs_dim, spec.critic_obs_dim,
-                                          spec.action_dim, spec.config, /*seed=*/0);
+  auto ac = std::make_unique<ActorCritic>(spec.actor_obs_dim, spec.critic_obs_dim, spec.action_dim,
+                                          spec.config, /*seed=*/0);
   CheckpointInfo loaded = LoadCheckpoint(path, ac.get(), nullptr);
   if (info) *info = std::move(loaded);
   return ac;

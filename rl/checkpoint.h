@@ -39,8 +39,7 @@ inline constexpr int kCheckpointFormatVersion = 1;
 // "obs.base_ang_vel.scale"). Setting a name again replaces its value.
 class CheckpointContract {
  public:
-  using Value =
-      std::variant<std::string, double, std::vector<double>, std::vector<std::string>>;
+  using Value = std::variant<std::string, double, std::vector<double>, std::vector<std::string>>;
 
   void SetString(const std::string& name, const std::string& value);
   void SetDouble(const std::string& name, double value);

@@ -12,8 +12,8 @@ void ComputeGae(const Eigen::MatrixXf& rewards, const Eigen::MatrixXf& values,
   const Eigen::Index num_envs = rewards.rows();
   const Eigen::Index num_steps = rewards.cols();
   if (values.rows() != num_envs || values.cols() != num_steps || dones.rows() != num_envs ||
-      dones.cols() != num_steps || time_outs.rows() != num_envs ||
-      time_outs.cols() != num_steps || last_values.size() != num_envs) {
+      dones.cols() != num_steps || time_outs.rows() != num_envs || time_outs.cols() != num_steps ||
+      last_values.size() != num_envs) {
     throw std::invalid_argument("ComputeGae: buffer shapes differ");
   }
   advantages->resize(num_envs, num_steps);

@@ -34,12 +34,12 @@ void RequireUnitInterval(const char* path, double value) {
 void PpoConfig::Validate() const {
   RequirePositive("ppo.clip_param", clip_param);
   if (num_learning_epochs <= 0) {
-    throw ConfigError("ppo.num_learning_epochs", "must be >= 1, got " +
-                                                     std::to_string(num_learning_epochs));
+    throw ConfigError("ppo.num_learning_epochs",
+                      "must be >= 1, got " + std::to_string(num_learning_epochs));
   }
   if (num_mini_batches <= 0) {
-    throw ConfigError("ppo.num_mini_batches", "must be >= 1, got " +
-                                                  std::to_string(num_mini_batches));
+    throw ConfigError("ppo.num_mini_batches",
+                      "must be >= 1, got " + std::to_string(num_mini_batches));
   }
   RequirePositive("ppo.learning_rate", learning_rate);
   if (schedule != "adaptive" && schedule != "fixed") {
@@ -59,8 +59,8 @@ void PpoConfig::Validate() const {
   RequireNonNegative("ppo.entropy_coef", entropy_coef);
   RequirePositive("ppo.max_grad_norm", max_grad_norm);
   if (num_steps_per_env <= 0) {
-    throw ConfigError("ppo.num_steps_per_env", "must be >= 1, got " +
-                                                   std::to_string(num_steps_per_env));
+    throw ConfigError("ppo.num_steps_per_env",
+                      "must be >= 1, got " + std::to_string(num_steps_per_env));
   }
   if (max_iterations < 0) {
     throw ConfigError("ppo.max_iterations", "must be >= 0, got " + std::to_string(max_iterations));
@@ -89,8 +89,8 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
   const int minibatch_size = num_samples / config_.num_mini_batches;
   if (minibatch_size == 0) {
     throw std::invalid_argument("Ppo::Update: " + std::to_string(num_samples) +
-                                " samples cannot fill " +
-                                std::to_string(config_.num_mini_batches) + " minibatches");
+                                " samples cannot fill " + std::to_string(config_.num_mini_batches) +
+                                " minibatches");
   }
   // The std is state-independent and unchanged since collection: snapshot it as "old".
   old_log_std_ = ac.log_std();
@@ -99,8 +99,8 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
   for (int epoch = 0; epoch < config_.num_learning_epochs; ++epoch) {
     storage.ShuffledIndices(rng, &permutation_);
     for (int k = 0; k < config_.num_mini_batches; ++k) {
-      storage.Gather(permutation_.data() + static_cast<size_t>(k) * minibatch_size,
-                     minibatch_size, &batch_);
+      storage.Gather(permutation_.data() + static_cast<size_t>(k) * minibatch_size, minibatch_size,
+                     &batch_);
       const MinibatchStats step = UpdateMinibatch(batch_, old_log_std_);
       stats.surrogate_loss += step.surrogate_loss;
       stats.value_loss += step.value_loss;
@@ -128,8 +128,8 @@ MinibatchStats Ppo::UpdateMinibatch(const Minibatch& batch, const Eigen::MatrixX
   const float clip = static_cast<float>(config_.clip_param);
   MinibatchStats stats;
   ac.Evaluate(batch.actor_obs, batch.critic_obs, batch.actions);
-  stats.kl = GaussianKlMean(batch.old_action_mean, old_log_std, ac.eval_action_mean(),
-                            ac.log_std());
+  stats.kl =
+      GaussianKlMean(batch.old_action_mean, old_log_std, ac.eval_action_mean(), ac.log_std());
   if (config_.adaptive()) {
     optimizer_->set_learning_rate(
         AdaptLearningRate(optimizer_->learning_rate(), stats.kl, config_.AdaptiveLr()));

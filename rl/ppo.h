@@ -17,13 +17,13 @@ namespace hmloco::rl {
 
 // Defaults of DESIGN.md (rsl_rl). YAML keys are `ppo.<field>`.
 struct PpoConfig {
-  double clip_param = 0.2;           // ratio clip, also the value clip
+  double clip_param = 0.2;  // ratio clip, also the value clip
   int num_learning_epochs = 5;
   int num_mini_batches = 4;
-  double learning_rate = 1e-3;       // initial; adapted when schedule == "adaptive"
+  double learning_rate = 1e-3;        // initial; adapted when schedule == "adaptive"
   std::string schedule = "adaptive";  // "adaptive" | "fixed"
   double desired_kl = 0.01;
-  double lr_factor = 1.5;            // adaptive step: lr / factor above 2 x desired_kl, ...
+  double lr_factor = 1.5;  // adaptive step: lr / factor above 2 x desired_kl, ...
   double min_lr = 1e-5;
   double max_lr = 1e-2;
   double gamma = 0.99;
@@ -34,7 +34,7 @@ struct PpoConfig {
   double max_grad_norm = 1.0;
   bool normalize_advantage = true;  // over the whole rollout, once per iteration
   int num_steps_per_env = 24;
-  int max_iterations = 1500;        // total budget, counted from the start of the run
+  int max_iterations = 1500;  // total budget, counted from the start of the run
 
   // Throws ConfigError("ppo.<field>", ...) on an invalid value.
   void Validate() const;

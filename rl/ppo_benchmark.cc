@@ -20,7 +20,7 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 struct GemmShape {
-  int m, n, k;        // (m x k) * (k x n)
+  int m, n, k;          // (m x k) * (k x n)
   bool lhs_transposed;  // W^T * dY
   bool rhs_transposed;  // dY * X^T
 };
@@ -49,8 +49,10 @@ double GemmPeakGflops(const std::vector<GemmShape>& shapes, int repeats) {
   double flops = 0.0;
   for (const GemmShape& s : shapes) {
     Buffers buf;
-    buf.a = s.lhs_transposed ? Eigen::MatrixXf::Random(s.k, s.m) : Eigen::MatrixXf::Random(s.m, s.k);
-    buf.b = s.rhs_transposed ? Eigen::MatrixXf::Random(s.n, s.k) : Eigen::MatrixXf::Random(s.k, s.n);
+    buf.a =
+        s.lhs_transposed ? Eigen::MatrixXf::Random(s.k, s.m) : Eigen::MatrixXf::Random(s.m, s.k);
+    buf.b =
+        s.rhs_transposed ? Eigen::MatrixXf::Random(s.n, s.k) : Eigen::MatrixXf::Random(s.k, s.n);
     buf.c = Eigen::MatrixXf::Zero(s.m, s.n);
     buffers.push_back(std::move(buf));
     flops += 2.0 * s.m * s.n * s.k;
@@ -150,8 +152,8 @@ PpoBenchmarkResult RunPpoBenchmark(VecEnvInterface& env, const PpoBenchmarkConfi
     result.backward_s += Seconds(t3, t4) / repeats;
     result.optimizer_s += Seconds(t4, t5) / repeats;
   }
-  result.forward_backward_gflops = result.flops_per_sample * minibatch_size /
-                                   (result.forward_s + result.backward_s) * 1e-9;
+  result.forward_backward_gflops =
+      result.flops_per_sample * minibatch_size / (result.forward_s + result.backward_s) * 1e-9;
   result.gemm_peak_gflops = GemmPeakGflops(shapes, repeats);
   return result;
 }

@@ -20,14 +20,14 @@ namespace hmloco::rl {
 
 struct PpoBenchmarkConfig {
   ActorCriticConfig policy;
-  PpoConfig ppo;             // num_steps_per_env and num_mini_batches set the minibatch size
+  PpoConfig ppo;               // num_steps_per_env and num_mini_batches set the minibatch size
   int minibatch_repeats = 10;  // timed minibatch steps (after one warm-up step)
   int warmup_iterations = 1;   // full iterations before the timed one (env reset, allocation)
   uint64_t seed = 1;
 };
 
 struct PpoBenchmarkResult {
-  int threads = 1;            // Eigen::nbThreads()
+  int threads = 1;  // Eigen::nbThreads()
   int minibatch_size = 0;
   double flops_per_sample = 0.0;  // forward + backward GEMM FLOPs, actor + critic
   // Full minibatch steps (gather, forward, losses, backward, clipping, Adam) per second.
@@ -36,10 +36,10 @@ struct PpoBenchmarkResult {
   double gemm_peak_gflops = 0.0;  // Eigen alone on the same GEMM shapes
   // Where a minibatch step's time goes (seconds per step).
   double gather_s = 0.0;
-  double forward_s = 0.0;   // Evaluate: both networks + log-prob
-  double loss_s = 0.0;      // KL, surrogate, value loss
-  double backward_s = 0.0;  // ZeroGrad + Backward
-  double optimizer_s = 0.0;  // gradient clipping + Adam
+  double forward_s = 0.0;                // Evaluate: both networks + log-prob
+  double loss_s = 0.0;                   // KL, surrogate, value loss
+  double backward_s = 0.0;               // ZeroGrad + Backward
+  double optimizer_s = 0.0;              // gradient clipping + Adam
   double forward_backward_gflops = 0.0;  // GEMM FLOPs / (forward_s + backward_s)
   // One training iteration.
   int64_t iteration_env_steps = 0;

@@ -14,9 +14,8 @@ void CheckShape(const char* what, Eigen::Index rows, Eigen::Index cols, Eigen::I
                 Eigen::Index want_cols) {
   if (rows != want_rows || cols != want_cols) {
     throw std::invalid_argument(std::string("RolloutStorage: ") + what + " is " +
-                                std::to_string(rows) + "x" + std::to_string(cols) +
-                                ", expected " + std::to_string(want_rows) + "x" +
-                                std::to_string(want_cols));
+                                std::to_string(rows) + "x" + std::to_string(cols) + ", expected " +
+                                std::to_string(want_rows) + "x" + std::to_string(want_cols));
   }
 }
 
@@ -95,8 +94,8 @@ void RolloutStorage::RecordEnvStep(const Eigen::VectorXf& rewards, const Eigen::
   ++step_;
 }
 
-void RolloutStorage::ComputeReturns(const Eigen::MatrixXf& last_values, float gamma,
-                                    float lambda, bool normalize_advantages) {
+void RolloutStorage::ComputeReturns(const Eigen::MatrixXf& last_values, float gamma, float lambda,
+                                    bool normalize_advantages) {
   if (!full()) throw std::logic_error("RolloutStorage: ComputeReturns before the rollout is full");
   CheckShape("last_values", last_values.rows(), last_values.cols(), 1, num_envs_);
   ComputeGae(rewards_, values_, dones_, time_outs_, last_values.row(0).transpose(), gamma, lambda,

@@ -12,14 +12,14 @@ namespace hmloco::rl {
 
 // One PPO minibatch, gathered from the storage's shuffled sample columns.
 struct Minibatch {
-  Eigen::MatrixXf actor_obs;         // (actor_obs_dim x size)
-  Eigen::MatrixXf critic_obs;        // (critic_obs_dim x size)
-  Eigen::MatrixXf actions;           // (action_dim x size)
-  Eigen::MatrixXf old_action_mean;   // (action_dim x size)
-  Eigen::MatrixXf old_log_prob;      // (1 x size)
-  Eigen::MatrixXf old_values;        // (1 x size)
-  Eigen::MatrixXf returns;           // (1 x size)
-  Eigen::MatrixXf advantages;        // (1 x size)
+  Eigen::MatrixXf actor_obs;        // (actor_obs_dim x size)
+  Eigen::MatrixXf critic_obs;       // (critic_obs_dim x size)
+  Eigen::MatrixXf actions;          // (action_dim x size)
+  Eigen::MatrixXf old_action_mean;  // (action_dim x size)
+  Eigen::MatrixXf old_log_prob;     // (1 x size)
+  Eigen::MatrixXf old_values;       // (1 x size)
+  Eigen::MatrixXf returns;          // (1 x size)
+  Eigen::MatrixXf advantages;       // (1 x size)
   int size() const { return static_cast<int>(actions.cols()); }
 };
 
@@ -38,15 +38,15 @@ class RolloutStorage {
 
   // Records the policy's side of the current step: the observations it saw (as fed to the
   // networks, i.e. normalized), the sampled actions, their mean, log-prob and the value.
-  void RecordPolicyStep(const Eigen::MatrixXf& actor_obs,     // (actor_obs_dim x num_envs)
-                        const Eigen::MatrixXf& critic_obs,    // (critic_obs_dim x num_envs)
-                        const Eigen::MatrixXf& actions,       // (action_dim x num_envs)
-                        const Eigen::MatrixXf& action_mean,   // (action_dim x num_envs)
-                        const Eigen::MatrixXf& log_prob,      // (1 x num_envs)
-                        const Eigen::MatrixXf& values);       // (1 x num_envs)
+  void RecordPolicyStep(const Eigen::MatrixXf& actor_obs,    // (actor_obs_dim x num_envs)
+                        const Eigen::MatrixXf& critic_obs,   // (critic_obs_dim x num_envs)
+                        const Eigen::MatrixXf& actions,      // (action_dim x num_envs)
+                        const Eigen::MatrixXf& action_mean,  // (action_dim x num_envs)
+                        const Eigen::MatrixXf& log_prob,     // (1 x num_envs)
+                        const Eigen::MatrixXf& values);      // (1 x num_envs)
   // Records the env's answer to the current step and advances to the next one.
-  void RecordEnvStep(const Eigen::VectorXf& rewards,    // (num_envs)
-                     const Eigen::VectorXf& dones,      // (num_envs)
+  void RecordEnvStep(const Eigen::VectorXf& rewards,     // (num_envs)
+                     const Eigen::VectorXf& dones,       // (num_envs)
                      const Eigen::VectorXf& time_outs);  // (num_envs)
 
   // GAE over the full rollout (see rl/gae.h), then optional advantage normalization.

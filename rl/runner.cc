@@ -36,8 +36,8 @@ double OnPolicyRunner::Collect() {
   storage_->Clear();
   while (!storage_->full()) {
     ac.Act(env_->policy_obs(), env_->critic_obs(), rng_, /*update_normalizers=*/true);
-    storage_->RecordPolicyStep(ac.actor_input(), ac.critic_input(), ac.actions(),
-                               ac.action_mean(), ac.actions_log_prob(), ac.values());
+    storage_->RecordPolicyStep(ac.actor_input(), ac.critic_input(), ac.actions(), ac.action_mean(),
+                               ac.actions_log_prob(), ac.values());
     env_->Step(ac.actions());
     storage_->RecordEnvStep(env_->rewards(), env_->dones(), env_->time_outs());
   }

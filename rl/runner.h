@@ -19,11 +19,11 @@
 namespace hmloco::rl {
 
 struct IterationLog {
-  int iteration = 0;       // completed iterations including this one (1-based)
-  int max_iterations = 0;  // the run's budget
+  int iteration = 0;            // completed iterations including this one (1-based)
+  int max_iterations = 0;       // the run's budget
   int64_t total_env_steps = 0;  // over the whole run (also across resumes)
   int64_t iteration_env_steps = 0;
-  double steps_per_s = 0.0;  // this iteration's env steps / (collection + update time)
+  double steps_per_s = 0.0;   // this iteration's env steps / (collection + update time)
   double collection_s = 0.0;  // env steps + policy inference + returns
   double update_s = 0.0;
   double elapsed_s = 0.0;  // since this Learn() started
@@ -31,10 +31,10 @@ struct IterationLog {
   // Episodes that ended during this iteration; when none did, the episode means below keep
   // the values of the last iteration that had some (as rsl_rl's rolling buffers do).
   int episodes = 0;
-  double mean_reward = 0.0;             // mean episode return
-  double mean_episode_length = 0.0;     // steps
-  double mean_episode_length_s = 0.0;   // seconds
-  double termination_rate = 0.0;        // share of ended episodes that terminated (fell)
+  double mean_reward = 0.0;            // mean episode return
+  double mean_episode_length = 0.0;    // steps
+  double mean_episode_length_s = 0.0;  // seconds
+  double termination_rate = 0.0;       // share of ended episodes that terminated (fell)
   double terrain_level = 0.0;
   std::vector<std::string> episode_names;  // EpisodeStats names ("reward/...", "error/...")
   std::vector<double> episode_means;       // per ended episode, same order

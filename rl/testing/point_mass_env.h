@@ -20,14 +20,14 @@ struct PointMassConfig {
   int num_envs = 64;
   double dt = 0.1;
   int max_episode_steps = 50;
-  double gain = 4.0;        // acceleration per unit action (m/s^2)
-  double damping = 1.0;     // 1/s
-  double arena = 2.0;       // |p_i| <= arena
-  double spawn = 1.0;       // start and target uniform in [-spawn, spawn]^2
+  double gain = 4.0;     // acceleration per unit action (m/s^2)
+  double damping = 1.0;  // 1/s
+  double arena = 2.0;    // |p_i| <= arena
+  double spawn = 1.0;    // start and target uniform in [-spawn, spawn]^2
   // Start each env at a random point of its first episode, so that time-outs are staggered
   // (rsl_rl's init_at_random_ep_len).
   bool random_initial_episode_length = true;
-  uint64_t seed = 0;        // env i draws from a generator seeded seed + i
+  uint64_t seed = 0;  // env i draws from a generator seeded seed + i
 };
 
 class PointMassEnv : public VecEnvInterface {
@@ -59,12 +59,12 @@ class PointMassEnv : public VecEnvInterface {
   void WriteObs(int i);
 
   PointMassConfig config_;
-  std::vector<std::mt19937_64> rngs_;  // one per env
-  Eigen::Matrix2Xd pos_, vel_, target_;  // (2 x num_envs)
-  Eigen::VectorXi episode_step_;         // (num_envs)
-  Eigen::VectorXd episode_return_;       // (num_envs)
-  Eigen::MatrixXf policy_obs_;           // (4 x num_envs)
-  Eigen::MatrixXf critic_obs_;           // (6 x num_envs)
+  std::vector<std::mt19937_64> rngs_;            // one per env
+  Eigen::Matrix2Xd pos_, vel_, target_;          // (2 x num_envs)
+  Eigen::VectorXi episode_step_;                 // (num_envs)
+  Eigen::VectorXd episode_return_;               // (num_envs)
+  Eigen::MatrixXf policy_obs_;                   // (4 x num_envs)
+  Eigen::MatrixXf critic_obs_;                   // (6 x num_envs)
   Eigen::VectorXf rewards_, dones_, time_outs_;  // (num_envs)
   EpisodeStats stats_;
 };

@@ -1,12 +1,13 @@
 // The actor-critic: sampling statistics, log-probs consistent between Act and Evaluate,
 // Backward against finite differences of the whole network (float, loose tolerance), inference
 // with a frozen normalizer.
+#include "policy/actor_critic.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "policy/actor_critic.h"
 #include "policy/gaussian.h"
 
 namespace hmloco {
@@ -79,7 +80,8 @@ TEST(ActorCriticTest, BackwardMatchesFiniteDifferences) {
   int checked = 0;
   for (nn::Param& p : ac.Parameters()) {
     // A few entries of every parameter tensor.
-    for (Eigen::Index i = 0; i < p.value->size(); i += std::max<Eigen::Index>(1, p.value->size() / 4)) {
+    for (Eigen::Index i = 0; i < p.value->size();
+         i += std::max<Eigen::Index>(1, p.value->size() / 4)) {
       const float saved = p.value->data()[i];
       const float h = 1e-2f;
       p.value->data()[i] = saved + h;

@@ -1,9 +1,9 @@
 // The running normalizer: batched (Chan) merges equal the statistics of all the data at once.
+#include "policy/observation_normalizer.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "policy/observation_normalizer.h"
 
 namespace hmloco {
 namespace {

@@ -1,7 +1,7 @@
 // The rsl_rl KL-adaptive learning-rate rule, including its bounds.
-#include <gtest/gtest.h>
-
 #include "rl/adaptive_lr.h"
+
+#include <gtest/gtest.h>
 
 namespace hmloco::rl {
 namespace {

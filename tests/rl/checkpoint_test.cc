@@ -1,6 +1,8 @@
 // Checkpoints: a round trip gives identical actions and restores the optimizer, normalizers,
 // counters, rng and contract; a wrong shape gives an error naming the file; a stale .tmp left
 // by a crash mid-save does not touch the previous checkpoint.
+#include "rl/checkpoint.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,7 +10,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "rl/checkpoint.h"
 #include "rl/testing/point_mass_env.h"
 
 namespace hmloco::rl {

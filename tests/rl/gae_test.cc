@@ -1,11 +1,12 @@
 // GAE against a hand-computed rollout with a time-out and a termination; the storage's flat
 // layout, minibatch gather and shuffles.
+#include "rl/gae.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <numeric>
 
-#include "rl/gae.h"
 #include "rl/rollout_storage.h"
 
 namespace hmloco::rl {

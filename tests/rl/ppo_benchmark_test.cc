@@ -1,10 +1,11 @@
 // The PPO benchmark's FLOP count against the hand count of the layer shapes, and a complete
 // result on the point-mass env.
+#include "rl/ppo_benchmark.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
 
-#include "rl/ppo_benchmark.h"
 #include "rl/testing/point_mass_env.h"
 
 namespace hmloco::rl {

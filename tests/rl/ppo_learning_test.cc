@@ -18,7 +18,8 @@ double EvaluateReturn(ActorCritic& policy, uint64_t seed, double* final_distance
   config.seed = seed;
   testing::PointMassEnv env(config);
   env.Reset();
-  for (int t = 0; t < config.max_episode_steps; ++t) env.Step(policy.ActInference(env.policy_obs()));
+  for (int t = 0; t < config.max_episode_steps; ++t)
+    env.Step(policy.ActInference(env.policy_obs()));
   const EpisodeStats& stats = env.episode_stats();
   EXPECT_EQ(stats.episodes, config.num_envs);
   *final_distance = stats.sums[0] / stats.episodes;
@@ -78,10 +79,10 @@ TEST(PpoLearningTest, PointMassReachesTarget) {
   double after_distance = 0.0;
   const double after = EvaluateReturn(runner.actor_critic(), 1000, &after_distance);
   const double pd = PdReturn(1000);
-  std::printf("return: untrained %.2f, trained %.2f, PD reference %.2f; final distance %.3f -> "
-              "%.3f; training return %.2f -> %.2f\n",
-              before, after, pd, before_distance, after_distance, first_train_return,
-              last_train_return);
+  std::printf(
+      "return: untrained %.2f, trained %.2f, PD reference %.2f; final distance %.3f -> "
+      "%.3f; training return %.2f -> %.2f\n",
+      before, after, pd, before_distance, after_distance, first_train_return, last_train_return);
   // Untrained about -50; the PD reference about -5.4; seeds 1..7 reach -4.6..-4.9.
   EXPECT_GT(after, -6.5);
   EXPECT_LT(after_distance, 0.05);

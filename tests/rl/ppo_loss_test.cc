@@ -117,7 +117,8 @@ TEST(PolicyLossGradientTest, FiniteDifferencesThroughLogProbAndEntropy) {
     // Both clip branches are exercised.
     MatD log_prob, grad;
     GaussianLogProb(c.actions, c.mean, c.log_std, &log_prob);
-    const SurrogateStats s = ClippedSurrogate(log_prob, c.old_log_prob, c.advantages, c.clip, &grad);
+    const SurrogateStats s =
+        ClippedSurrogate(log_prob, c.old_log_prob, c.advantages, c.clip, &grad);
     ASSERT_GT(s.clip_fraction, 0.2);
     ASSERT_LT(s.clip_fraction, 0.8);
   }
