@@ -28,6 +28,7 @@ int RunCli(int argc, char** argv) {
   CLI::App app{"hmloco: terrain-aware humanoid locomotion on MuJoCo"};
   app.require_subcommand(1);
   AddEnvInfoCommand(app);
+  AddRenderCommand(app);
   AddBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -22,6 +22,7 @@ void AddConfigOptions(CLI::App* command, ConfigOptions* options, const std::stri
 
 // Each subcommand file defines one of these; cli.cc lists them.
 void AddEnvInfoCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);
 
