@@ -1,6 +1,7 @@
 #include "app/cli.h"
 
 #include <spdlog/spdlog.h>
+#include <Eigen/Core>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -25,9 +26,15 @@ void EnsurePassiveOpenMpWait(char** argv) {
 
 int RunCli(int argc, char** argv) {
   EnsurePassiveOpenMpWait(argv);
+  // The networks' GEMMs run on one thread: Eigen's OpenMP-threaded GEMM contends with the env's
+  // OpenMP workers on a shared host (a PPO update measured 15x slower with 2 Eigen threads).
+  Eigen::setNbThreads(1);
   CLI::App app{"hmloco: terrain-aware humanoid locomotion on MuJoCo"};
   app.require_subcommand(1);
   AddEnvInfoCommand(app);
+  AddTrainCommand(app);
+  AddEvalCommand(app);
+  AddPlotCommand(app);
   AddRenderCommand(app);
   AddBenchCommand(app);
   try {

@@ -1,5 +1,7 @@
 #include "envs/scene.h"
 
+#include "envs/mujoco_handlers.h"
+
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -121,6 +123,7 @@ std::string ResolveRepoPath(const std::string& path) {
 
 MjModelPtr BuildSceneModel(const RobotConfig& robot, const SimConfig& sim,
                            const TerrainMap& terrain) {
+  InstallMujocoHandlers();
   ValidateSim(sim);
   std::error_code ec;
   const fs::path robot_path = fs::absolute(ResolveRepoPath(robot.mjcf), ec);

@@ -1,6 +1,10 @@
 #include "app/commands/command.h"
 
+#include "envs/scene.h"
+
 namespace hmloco::app {
+
+std::string ResolveTrainConfigPath() { return ResolveRepoPath("configs/train/flat.yaml"); }
 
 AppConfig ConfigOptions::Load() const { return LoadAppConfig(config, overrides); }
 

@@ -17,11 +17,17 @@ struct ConfigOptions {
   AppConfig Load() const;
 };
 
+// The default config of `train`.
+std::string ResolveTrainConfigPath();
+
 // Adds --config FILE and --set KEY=VALUE (repeatable) to a subcommand.
 void AddConfigOptions(CLI::App* command, ConfigOptions* options, const std::string& default_path);
 
 // Each subcommand file defines one of these; cli.cc lists them.
 void AddEnvInfoCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
+void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);

@@ -6,13 +6,27 @@
 
 namespace hmloco::app {
 
-AppConfig LoadAppConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  AppConfig config{YamlDocument::Load(path), {}};
-  for (const std::string& o : overrides) config.doc.ApplyOverride(o);
+AppConfig ReadAppConfig(YamlDocument doc) {
+  AppConfig config{std::move(doc), {}, {}, {}, {}};
   ConfigReader root(config.doc, config.doc.root(), "");
   ReadEnvConfig(root, &config.env);
+  ReadPolicyConfig(root.Child("policy"), &config.policy);
+  ReadPpoConfig(root.Child("ppo"), &config.ppo);
+  ReadRunnerConfig(root.Child("runner"), &config.runner);
   root.Finish();
+  try {
+    config.policy.Validate();
+    config.ppo.Validate();
+  } catch (const ConfigError& e) {
+    RethrowWithFile(config.doc, e);
+  }
   return config;
+}
+
+AppConfig LoadAppConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  YamlDocument doc = YamlDocument::Load(path);
+  for (const std::string& o : overrides) doc.ApplyOverride(o);
+  return ReadAppConfig(std::move(doc));
 }
 
 void RethrowWithFile(const YamlDocument& doc, const ConfigError& error) {

@@ -5,15 +5,24 @@
 #include <string>
 #include <vector>
 
+#include "app/config/rl_config_loader.h"
 #include "app/config/yaml_document.h"
 #include "envs/env_config.h"
+#include "policy/actor_critic.h"
+#include "rl/ppo.h"
 
 namespace hmloco::app {
 
 struct AppConfig {
   YamlDocument doc;
   EnvConfig env;
+  ActorCriticConfig policy;
+  rl::PpoConfig ppo;
+  RunnerConfig runner;
 };
+
+// Reads every section of an already loaded (and overridden) document.
+AppConfig ReadAppConfig(YamlDocument doc);
 
 // Loads `path` (with its defaults and the --set overrides) and reads every section; unknown
 // keys, wrong types and out-of-range values throw ConfigFileError naming file, path and value.

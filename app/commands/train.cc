@@ -1,0 +1,134 @@
+// hmloco train: PPO on the configured env, with a run directory holding the resolved config,
+// log.txt, metrics.csv and checkpoints (checkpoint.h5 = latest, model_<iteration>.h5 every
+// runner.save_interval iterations). --resume DIR continues a run: same iteration counter,
+// learning rate, optimizer state and budget. Ctrl-C saves a checkpoint and exits cleanly.
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <filesystem>
+
+#include "app/commands/command.h"
+#include "app/env_factory.h"
+#include "app/metrics_log.h"
+#include "app/policy_contract.h"
+#include "app/run_directory.h"
+#include "rl/checkpoint.h"
+#include "rl/runner.h"
+
+namespace hmloco::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrainOptions {
+  ConfigOptions config;
+  std::string run_dir;
+  std::string resume;
+};
+
+rl::OnPolicyRunner* g_runner = nullptr;  // for the SIGINT handler
+
+void OnInterrupt(int) {
+  if (g_runner) g_runner->RequestStop();  // async-signal-safe (atomic store)
+}
+
+std::string FormatDuration(double seconds) {
+  const int s = static_cast<int>(seconds);
+  char text[32];
+  if (s >= 3600) {
+    std::snprintf(text, sizeof(text), "%dh%02dm", s / 3600, (s / 60) % 60);
+  } else {
+    std::snprintf(text, sizeof(text), "%dm%02ds", s / 60, s % 60);
+  }
+  return text;
+}
+
+std::string FormatCount(double n) {
+  char text[32];
+  if (n >= 1e6) {
+    std::snprintf(text, sizeof(text), "%.2fM", n / 1e6);
+  } else if (n >= 1e3) {
+    std::snprintf(text, sizeof(text), "%.1fk", n / 1e3);
+  } else {
+    std::snprintf(text, sizeof(text), "%.0f", n);
+  }
+  return text;
+}
+
+void RunTrain(const TrainOptions& o) {
+  // Configuration: a resumed run starts from its own resolved config, then --set.
+  AppConfig config = [&] {
+    if (o.resume.empty()) return o.config.Load();
+    const std::string resolved = o.resume + "/config.yaml";
+    if (!fs::exists(resolved)) throw ConfigFileError(resolved + ": no such file (not a run dir?)");
+    return LoadAppConfig(resolved, o.config.overrides);
+  }();
+  const std::string dir = !o.resume.empty() ? o.resume : o.run_dir;
+  const RunDirectory run = RunDirectory::Create(config.runner.name, config.doc, dir);
+  auto env = MakeVecEnv(config);
+  rl::OnPolicyRunner runner(env.get(), config.policy, config.ppo, config.runner.seed);
+  const rl::CheckpointContract contract = MakePolicyContract(*env);
+  const std::string config_text = config.doc.Dump();
+  const std::string latest = run.File("checkpoint.h5");
+  if (!o.resume.empty()) {
+    if (!fs::exists(latest)) throw std::runtime_error(latest + ": no checkpoint to resume from");
+    rl::LoadRunnerCheckpoint(latest, &runner);
+    runner.set_max_iterations(config.ppo.max_iterations);
+    spdlog::info("resumed {} at iteration {} ({} env steps), lr {:.2e}", latest,
+                 runner.iteration(), runner.total_env_steps(), runner.ppo().learning_rate());
+  }
+  spdlog::info("training: {} envs x {} steps per iteration, {} iterations, policy obs {}, "
+               "critic obs {}, actions {}",
+               env->num_envs(), config.ppo.num_steps_per_env, runner.max_iterations(),
+               env->policy_obs_dim(), env->critic_obs_dim(), env->action_dim());
+
+  MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names);
+  auto save = [&](const char* why) {
+    rl::SaveRunnerCheckpoint(latest, runner, config_text, HMLOCO_VERSION, contract);
+    spdlog::info("checkpoint ({}): {} at iteration {}", why, latest, runner.iteration());
+  };
+  const int error_index = [&] {
+    const auto& names = env->episode_stats().names;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == "error/lin_vel") return static_cast<int>(i);
+    }
+    return -1;
+  }();
+
+  g_runner = &runner;
+  auto previous = std::signal(SIGINT, OnInterrupt);
+  runner.Learn([&](const rl::IterationLog& log) {
+    metrics.Write(log);
+    const double lin_err =
+        error_index >= 0 && !log.episode_means.empty() ? log.episode_means[error_index] : 0.0;
+    spdlog::info("it {}/{} | steps {} | {}/s | reward {:.2f} | ep {:.1f} s | fall {:.0f}% | "
+                 "v_err {:.2f} | level {:.2f} | std {:.2f} | ETA {}",
+                 log.iteration, log.max_iterations, FormatCount(log.total_env_steps),
+                 FormatCount(log.steps_per_s), log.mean_reward, log.mean_episode_length_s,
+                 100 * log.termination_rate, lin_err, log.terrain_level, log.ppo.action_std,
+                 FormatDuration(log.eta_s));
+    if (log.iteration % config.runner.save_interval == 0) {
+      save("interval");
+      fs::copy_file(latest, run.File("model_" + std::to_string(log.iteration) + ".h5"),
+                    fs::copy_options::overwrite_existing);
+    }
+    return true;
+  });
+  std::signal(SIGINT, previous);
+  g_runner = nullptr;
+  save(runner.stop_requested() ? "interrupted" : "final");
+  spdlog::info("run directory: {} (metrics.csv, log.txt, config.yaml, checkpoint.h5)", run.path());
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("train", "train a policy with PPO");
+  auto o = std::make_shared<TrainOptions>();
+  AddConfigOptions(cmd, &o->config, ResolveTrainConfigPath());
+  cmd->add_option("--run-dir", o->run_dir, "run directory (default runs/<name>-<timestamp>)");
+  cmd->add_option("--resume", o->resume, "continue the run in this directory");
+  cmd->callback([o]() { RunTrain(*o); });
+}
+
+}  // namespace hmloco::app
