@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string>
+
+#include "envs/env_config.h"
 
 namespace hmloco::rl {
 namespace {
@@ -17,6 +20,13 @@ OnPolicyRunner::OnPolicyRunner(VecEnvInterface* env, const ActorCriticConfig& po
     : env_(env), rng_(seed ^ 0x9E3779B97F4A7C15ULL), max_iterations_(ppo_config.max_iterations) {
   if (!env_) throw std::invalid_argument("OnPolicyRunner: null env");
   ppo_config.Validate();
+  if (static_cast<int64_t>(env_->num_envs()) * ppo_config.num_steps_per_env <
+      ppo_config.num_mini_batches) {
+    throw ConfigError("ppo.num_mini_batches",
+                      std::to_string(ppo_config.num_mini_batches) + " minibatches exceed the " +
+                          std::to_string(env_->num_envs() * ppo_config.num_steps_per_env) +
+                          " samples of a rollout");
+  }
   actor_critic_ = std::make_unique<ActorCritic>(env_->policy_obs_dim(), env_->critic_obs_dim(),
                                                 env_->action_dim(), policy_config, seed);
   ppo_ = std::make_unique<Ppo>(actor_critic_.get(), ppo_config);
