@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ struct RenderOptions {
   std::vector<std::string> overrides;
   std::string out;
   double seconds = 10.0;
-  int fps = 50;
+  int fps = 25;  // every other control step at 50 Hz
   int width = 640, height = 480;
   std::string strip;
   int strip_frames = 6;
@@ -61,6 +62,7 @@ void RunRender(const RenderOptions& o) {
     throw std::invalid_argument("render: give --checkpoint FILE or --random-policy");
   }
   if (!(o.seconds > 0.0)) throw std::invalid_argument("render: --seconds must be > 0");
+  VideoWriter::RequireFfmpeg(o.ffmpeg);  // before the minutes of work a video may take
   AppConfig config = o.random_policy
                          ? LoadAppConfig(o.config.empty() ? DefaultEnvConfigPath() : o.config,
                                          o.overrides)
@@ -83,9 +85,9 @@ void RunRender(const RenderOptions& o) {
   const double control_hz = 1.0 / env->step_dt();
   const int stride = static_cast<int>(std::lround(control_hz / o.fps));
   if (o.fps <= 0 || stride < 1 || std::abs(stride * o.fps - control_hz) > 1e-6 * control_hz) {
-    throw std::invalid_argument("render: --fps " + std::to_string(o.fps) +
-                                " must divide the control rate " + std::to_string(control_hz) +
-                                " Hz");
+    std::ostringstream s;
+    s << "render: --fps " << o.fps << " must divide the control rate " << control_hz << " Hz";
+    throw std::invalid_argument(s.str());
   }
   const int frames = static_cast<int>(std::ceil(o.seconds * o.fps - 1e-9));
 

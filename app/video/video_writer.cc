@@ -70,6 +70,17 @@ std::string VideoWriter::FindExecutable(const std::string& name) {
   return "";
 }
 
+std::string VideoWriter::RequireFfmpeg(const std::string& name) {
+  const std::string ffmpeg = FindExecutable(name);
+  if (ffmpeg.empty()) {
+    throw std::runtime_error("ffmpeg not found: '" + name + "' is not an executable" +
+                             (name.find('/') == std::string::npos ? " on PATH" : "") +
+                             "; install FFmpeg (apt-get install ffmpeg) or name the binary's "
+                             "path (--ffmpeg)");
+  }
+  return ffmpeg;
+}
+
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps,
                          const VideoOptions& options)
     : path_(path),
@@ -88,14 +99,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     throw std::runtime_error("video " + path + ": directory " + parent.string() +
                              " does not exist");
   }
-  const std::string ffmpeg = FindExecutable(options.ffmpeg);
-  if (ffmpeg.empty()) {
-    throw std::runtime_error("ffmpeg not found: '" + options.ffmpeg +
-                             "' is not an executable" +
-                             (options.ffmpeg.find('/') == std::string::npos ? " on PATH" : "") +
-                             "; install FFmpeg (apt-get install ffmpeg) or name the binary's "
-                             "path (--ffmpeg)");
-  }
+  const std::string ffmpeg = RequireFfmpeg(options.ffmpeg);
   std::ostringstream cmd;
   cmd << ShellQuote(ffmpeg) << " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s "
       << width << "x" << height << " -r " << fps << " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'"

@@ -38,6 +38,9 @@ class VideoWriter {
   int width() const { return width_; }
   int height() const { return height_; }
 
+  // The ffmpeg executable `name` resolves to; throws std::runtime_error with the message the
+  // constructor gives when there is none (lets a command fail before expensive work).
+  static std::string RequireFfmpeg(const std::string& name);
   // The executable `name` resolves to (itself when it contains a '/', else the first match on
   // PATH), or "" when there is none.
   static std::string FindExecutable(const std::string& name);

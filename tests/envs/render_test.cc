@@ -279,6 +279,43 @@ TEST(FollowCamera, LowPassesPositionAndTurnsTheShortWayRound) {
   EXPECT_NEAR(rigid.camera()->lookat[0], 5, 1e-12);
 }
 
+// Mean column of the pure red pixels (-1 when there are none).
+double RedColumn(const std::vector<unsigned char>& rgb, int w) {
+  double sum = 0;
+  int n = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) {
+    if (rgb[i] > 120 && rgb[i + 1] < 60 && rgb[i + 2] < 60) sum += (i / 3) % w, ++n;
+  }
+  return n > 0 ? sum / n : -1;
+}
+
+TEST(FollowCamera, AzimuthZeroViewsTheRobotFromBehind) {
+  const MjModelPtr model = PlaneScene("tests/data/tiny_robot.xml");
+  MjDataPtr data(mj_makeData(model.get()));
+  mj_forward(model.get(), data.get());
+  RenderConfig rc;
+  rc.width = 160;
+  rc.height = 120;
+  OffscreenRenderer renderer(model.get(), rc);
+  FollowCameraConfig fc;
+  fc.azimuth_deg = 0;
+  FollowCamera camera(fc);
+  std::vector<unsigned char> rgb(160 * 120 * 3);
+  // A sphere on the robot's left must show left of the image centre, for any heading.
+  for (double yaw : {0.0, M_PI / 2, -2.5}) {
+    const Eigen::Vector3d base(1, -2, 0.8);
+    camera.Reset(base, yaw);
+    const Eigen::Vector3d left = base + 0.5 * Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0);
+    renderer.UpdateScene(data.get(), camera.camera());
+    AddSpheres(renderer.scene(), left, 0.08, Rgba{1, 0, 0, 1});
+    renderer.Render();
+    renderer.ReadPixels(rgb.data(), nullptr);
+    const double col = RedColumn(rgb, 160);
+    EXPECT_GE(col, 0) << "yaw " << yaw;
+    EXPECT_LT(col, 60) << "yaw " << yaw;
+  }
+}
+
 TEST(RolloutRenderer, DrawsTheArrowsAndBothHeightmapColors) {
   const MjModelPtr model = PlaneScene("tests/data/tiny_robot.xml");
   MjDataPtr data(mj_makeData(model.get()));
