@@ -1,20 +1,34 @@
 #include "policy/nn/im2col.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hmloco::nn {
 inline namespace HMLOCO_NN_NAMESPACE {
 namespace {
 
-// Input column read by output column ox at kernel offset kx; -1 for a zero-padded read.
-inline int SourceColumn(const ConvGeometry& g, int ox, int kx) {
-  int ix = ox * g.stride - g.padding + kx;
-  if (g.circular_width) {
-    if (ix < 0) ix += g.width;
-    if (ix >= g.width) ix -= g.width;
-    return ix;
-  }
-  return (ix >= 0 && ix < g.width) ? ix : -1;
+// Output columns [lo, hi) read input columns ox*s - p + kx inside the image; the columns
+// before lo and from hi on read the padding (zeros, or the wrapped columns with circular_width).
+struct ColumnRange {
+  int lo, hi;
+};
+
+inline ColumnRange InteriorColumns(const ConvGeometry& g, int kx) {
+  const int wo = g.out_width();
+  const int first = g.padding - kx;  // need ox * s >= first
+  int lo = first <= 0 ? 0 : (first + g.stride - 1) / g.stride;
+  const int last = g.width - 1 + g.padding - kx;  // need ox * s <= last
+  int hi = last < 0 ? 0 : last / g.stride + 1;
+  lo = std::min(lo, wo);
+  hi = std::max(std::min(hi, wo), lo);
+  return {lo, hi};
+}
+
+// Input column of a padding read (ox outside the interior range): wrapped, or -1 for zero.
+inline int PaddingColumn(const ConvGeometry& g, int ox, int kx) {
+  if (!g.circular_width) return -1;
+  const int ix = ox * g.stride - g.padding + kx;
+  return ix < 0 ? ix + g.width : ix - g.width;
 }
 
 // Batches below this run the per-image loops on the calling thread.
@@ -55,6 +69,7 @@ void Im2Col(const ConvGeometry& g, const Matrix& images, Matrix* patches) {
       for (int ky = 0; ky < k; ++ky) {
         for (int kx = 0; kx < k; ++kx) {
           const Eigen::Index j = (static_cast<Eigen::Index>(c) * k + ky) * k + kx;
+          const ColumnRange cols = InteriorColumns(g, kx);
           Scalar* dst = out + j * ld + static_cast<Eigen::Index>(b) * pixels;
           for (int oy = 0; oy < ho; ++oy, dst += wo) {
             const int iy = oy * g.stride - g.padding + ky;
@@ -63,8 +78,18 @@ void Im2Col(const ConvGeometry& g, const Matrix& images, Matrix* patches) {
               continue;
             }
             const Scalar* row = plane + static_cast<Eigen::Index>(iy) * g.width;
-            for (int ox = 0; ox < wo; ++ox) {
-              const int ix = SourceColumn(g, ox, kx);
+            for (int ox = 0; ox < cols.lo; ++ox) {
+              const int ix = PaddingColumn(g, ox, kx);
+              dst[ox] = ix >= 0 ? row[ix] : Scalar(0);
+            }
+            const Scalar* src = row + (kx - g.padding);
+            if (g.stride == 1) {
+              std::copy(src + cols.lo, src + cols.hi, dst + cols.lo);
+            } else {
+              for (int ox = cols.lo; ox < cols.hi; ++ox) dst[ox] = src[ox * g.stride];
+            }
+            for (int ox = cols.hi; ox < wo; ++ox) {
+              const int ix = PaddingColumn(g, ox, kx);
               dst[ox] = ix >= 0 ? row[ix] : Scalar(0);
             }
           }
@@ -88,13 +113,20 @@ void Col2Im(const ConvGeometry& g, const Matrix& patches, int batch, Matrix* ima
       for (int ky = 0; ky < k; ++ky) {
         for (int kx = 0; kx < k; ++kx) {
           const Eigen::Index j = (static_cast<Eigen::Index>(c) * k + ky) * k + kx;
+          const ColumnRange cols = InteriorColumns(g, kx);
           const Scalar* src = in + j * ld + static_cast<Eigen::Index>(b) * pixels;
           for (int oy = 0; oy < ho; ++oy, src += wo) {
             const int iy = oy * g.stride - g.padding + ky;
             if (iy < 0 || iy >= g.height) continue;
             Scalar* row = plane + static_cast<Eigen::Index>(iy) * g.width;
-            for (int ox = 0; ox < wo; ++ox) {
-              const int ix = SourceColumn(g, ox, kx);
+            for (int ox = 0; ox < cols.lo; ++ox) {
+              const int ix = PaddingColumn(g, ox, kx);
+              if (ix >= 0) row[ix] += src[ox];
+            }
+            Scalar* dst = row + (kx - g.padding);
+            for (int ox = cols.lo; ox < cols.hi; ++ox) dst[ox * g.stride] += src[ox];
+            for (int ox = cols.hi; ox < wo; ++ox) {
+              const int ix = PaddingColumn(g, ox, kx);
               if (ix >= 0) row[ix] += src[ox];
             }
           }
