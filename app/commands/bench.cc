@@ -9,6 +9,7 @@ void AddBenchCommand(CLI::App& app) {
                                             "measured in the same run)");
   bench->require_subcommand(1);
   AddBenchEnvCommand(*bench);
+  AddBenchEdsCommand(*bench);
 }
 
 }  // namespace hmloco::app

@@ -31,5 +31,6 @@ void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);
+void AddBenchEdsCommand(CLI::App& bench);
 
 }  // namespace hmloco::app
