@@ -34,11 +34,7 @@ target_link_libraries(hmloco_hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARI
 target_compile_definitions(hmloco_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
 # Absolute path of the repository, so binaries find assets/ and configs/ from any directory.
-# The code version stored in checkpoints: project version + git commit.
-execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE HMLOCO_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-add_compile_definitions(HMLOCO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                        HMLOCO_VERSION="${PROJECT_VERSION}-${HMLOCO_GIT}")
+add_compile_definitions(HMLOCO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include_directories(${CMAKE_SOURCE_DIR})
 

@@ -10,6 +10,8 @@ void AddBenchCommand(CLI::App& app) {
   bench->require_subcommand(1);
   AddBenchEnvCommand(*bench);
   AddBenchEdsCommand(*bench);
+  AddBenchSensorsCommand(*bench);
+  AddBenchPpoCommand(*bench);
 }
 
 }  // namespace hmloco::app

@@ -29,8 +29,14 @@ void AddTrainCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddDatasetCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);
 void AddBenchEdsCommand(CLI::App& bench);
+void AddBenchSensorsCommand(CLI::App& bench);
+
+// The default config of `dataset` and `bench sensors`: configs/perception/dataset.yaml.
+std::string DefaultDatasetConfigPath();
+void AddBenchPpoCommand(CLI::App& bench);
 
 }  // namespace hmloco::app

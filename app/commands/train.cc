@@ -12,6 +12,7 @@
 #include "app/metrics_log.h"
 #include "app/policy_contract.h"
 #include "app/run_directory.h"
+#include "app/version.h"
 #include "rl/checkpoint.h"
 #include "rl/runner.h"
 
@@ -84,7 +85,7 @@ void RunTrain(const TrainOptions& o) {
 
   MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names);
   auto save = [&](const char* why) {
-    rl::SaveRunnerCheckpoint(latest, runner, config_text, HMLOCO_VERSION, contract);
+    rl::SaveRunnerCheckpoint(latest, runner, config_text, CodeVersion(), contract);
     spdlog::info("checkpoint ({}): {} at iteration {}", why, latest, runner.iteration());
   };
   const int error_index = [&] {
