@@ -36,6 +36,7 @@ int RunCli(int argc, char** argv) {
   AddEvalCommand(app);
   AddPlotCommand(app);
   AddRenderCommand(app);
+  AddDatasetCommand(app);
   AddBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -2,17 +2,20 @@
 
 #include "app/config/config_reader.h"
 #include "app/config/env_config_loader.h"
+#include "app/config/perception_config_loader.h"
 #include "envs/scene.h"
 
 namespace hmloco::app {
 
 AppConfig ReadAppConfig(YamlDocument doc) {
-  AppConfig config{std::move(doc), {}, {}, {}, {}};
+  AppConfig config{std::move(doc), {}, {}, {}, {}, {}, {}};
   ConfigReader root(config.doc, config.doc.root(), "");
   ReadEnvConfig(root, &config.env);
   ReadPolicyConfig(root.Child("policy"), &config.policy);
   ReadPpoConfig(root.Child("ppo"), &config.ppo);
   ReadRunnerConfig(root.Child("runner"), &config.runner);
+  ReadSensorsConfig(root.Child("sensors"), &config.sensors);
+  ReadDatasetConfig(root.Child("dataset"), &config.dataset);
   root.Finish();
   try {
     config.policy.Validate();

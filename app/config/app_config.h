@@ -8,6 +8,8 @@
 #include "app/config/rl_config_loader.h"
 #include "app/config/yaml_document.h"
 #include "envs/env_config.h"
+#include "envs/sensors/sensor_config.h"
+#include "perception/dataset/dataset_config.h"
 #include "policy/actor_critic.h"
 #include "rl/ppo.h"
 
@@ -19,6 +21,8 @@ struct AppConfig {
   ActorCriticConfig policy;
   rl::PpoConfig ppo;
   RunnerConfig runner;
+  SensorsConfig sensors;
+  DatasetConfig dataset;
 };
 
 // Reads every section of an already loaded (and overridden) document.

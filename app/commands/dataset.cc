@@ -1,0 +1,254 @@
+// hmloco dataset: records the perception dataset (perception/dataset/dataset_format.h) with the
+// scripted kinematic walk, or with a policy checkpoint driving the VecEnv. A progress bar with
+// ETA on stderr; --preview DIR writes PNGs of a few frames (depth | range | mask | heightmap).
+//
+// Ctrl-C: the first one stops recording after the current frame, drops the unfinished episodes
+// and finishes the file as complete with the episodes written so far (attribute interrupted = 1);
+// a second Ctrl-C kills the process and leaves the file marked incomplete (complete = 0), which
+// readers refuse.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "app/commands/command.h"
+#include "app/env_factory.h"
+#include "app/plot/image_grid.h"
+#include "app/run_directory.h"
+#include "envs/scene.h"
+#include "perception/dataset/dataset_reader.h"
+#include "perception/dataset/dataset_recorder.h"
+#include "perception/dataset/dataset_writer.h"
+#include "perception/dataset/motion_driver.h"
+#include "rl/checkpoint.h"
+
+namespace hmloco::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnInterrupt(int) {
+  g_stop.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process
+}
+
+// A policy stepping the VecEnv; a sequence breaks where its env's episode ended.
+class PolicyDriver : public MotionDriver {
+ public:
+  PolicyDriver(const AppConfig& config, const std::string& checkpoint, double frame_rate)
+      : env_(MakeVecEnv(config)), policy_(rl::LoadPolicy(checkpoint)) {
+    if (policy_->actor_obs_dim() != env_->policy_obs_dim() ||
+        policy_->action_dim() != env_->action_dim()) {
+      throw std::runtime_error(checkpoint + ": policy expects " +
+                               std::to_string(policy_->actor_obs_dim()) + " observations and " +
+                               std::to_string(policy_->action_dim()) + " actions, the env gives " +
+                               std::to_string(env_->policy_obs_dim()) + " and " +
+                               std::to_string(env_->action_dim()) +
+                               " (pass the env config the policy was trained with)");
+    }
+    steps_per_frame_ = ControlStepsPerFrame(frame_rate, env_->step_dt());
+    broken_.assign(env_->num_envs(), 0);
+    env_->Reset();
+  }
+  int num_envs() const override { return env_->num_envs(); }
+  const mjModel* model() const override { return env_->model(); }
+  const TerrainMap& terrain() const override { return env_->terrain(); }
+  const mjData* data(int env) const override { return env_->data(env); }
+  BaseKinematics Base(int env) const override {
+    const RobotState& s = env_->state(env);
+    return {s.base_pos_w, s.base_quat_w, s.base_lin_vel_b, s.base_ang_vel_b};
+  }
+  void Advance() override {
+    std::fill(broken_.begin(), broken_.end(), 0);
+    for (int s = 0; s < steps_per_frame_; ++s) {
+      env_->Step(policy_->ActInference(env_->policy_obs()));
+      for (int i = 0; i < num_envs(); ++i) {
+        if (env_->dones()[i] > 0) broken_[i] = 1;
+      }
+    }
+  }
+  bool Broken(int env) const override { return broken_[env] != 0; }
+  void NextSequence(int env) override {}  // the next window of the same env episode
+
+ private:
+  std::unique_ptr<VecEnv> env_;
+  std::unique_ptr<ActorCritic> policy_;
+  int steps_per_frame_ = 1;
+  std::vector<char> broken_;  // (num_envs)
+};
+
+std::string Duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "--";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof(buf), "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  } else {
+    std::snprintf(buf, sizeof(buf), "%ldm%02lds", t / 60, t % 60);
+  }
+  return buf;
+}
+
+// One updating line on stderr, redrawn at most 5 times a second.
+class ProgressBar {
+ public:
+  void Update(const RecordProgress& p, bool final = false) {
+    if (!final && p.seconds - last_ < 0.2) return;
+    last_ = p.seconds;
+    const double frac = p.target_frames > 0 ? double(p.captured) / p.target_frames : 1.0;
+    const int width = 30, filled = static_cast<int>(frac * width);
+    const double rate = p.seconds > 0 ? p.captured / p.seconds : 0.0;
+    const double eta = rate > 0 ? (p.target_frames - p.captured) / rate : -1;
+    std::string bar(filled, '#');
+    bar.resize(width, '.');
+    std::fprintf(stderr, "\r[%s] %3.0f%% %lld/%lld frames, %d/%d episodes, %.1f frames/s, ETA %s ",
+                 bar.c_str(), 100 * frac, static_cast<long long>(p.captured),
+                 static_cast<long long>(p.target_frames), p.episodes, p.target_episodes, rate,
+                 Duration(eta).c_str());
+    if (final) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  double last_ = -1.0;
+};
+
+// PNGs of a few frames spread over the file: depth | range image | mask | heightmap.
+void WritePreview(const std::string& file, const std::string& dir, int frames) {
+  DatasetReader reader(file);
+  const DatasetInfo& info = reader.info();
+  const DatasetLayout& l = info.layout;
+  std::filesystem::create_directories(dir);
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  SequenceBatch batch;
+  const int count = std::min(frames, info.num_episodes);
+  for (int k = 0; k < count; ++k) {
+    const int episode = static_cast<int>(static_cast<int64_t>(k) * info.num_episodes / count);
+    const int frame = reader.EpisodeLength(episode) / 2;
+    reader.ReadSequence(episode, frame, 1, &batch);
+    std::vector<plot::ImageTile> tiles(4);
+    tiles[0].title = "depth (m)";
+    tiles[0].image = Eigen::Map<const RowMajor>(batch.depth.data(), l.depth_rows, l.depth_cols);
+    tiles[0].vmin = 0.0;
+    tiles[1].title = "LiDAR range (m)";
+    tiles[1].image = Eigen::Map<const RowMajor>(batch.range.data(), l.range_rows, l.range_cols);
+    tiles[1].vmin = 0.0;
+    tiles[1].pixel_aspect = 1.0;
+    tiles[2].title = "measured mask";
+    tiles[2].image =
+        Eigen::Map<const RowMajor>(batch.range_mask.data(), l.range_rows, l.range_cols);
+    tiles[2].colormap = &plot::Colormap::Gray();
+    tiles[2].vmin = 0.0;
+    tiles[2].vmax = 1.0;
+    tiles[2].pixel_aspect = 1.0;
+    tiles[3].title = "heightmap GT (m)";
+    tiles[3].image = plot::HeightmapImage(Eigen::VectorXf(batch.heightmap.col(0)), l.grid_nx,
+                                          l.grid_ny);
+    tiles[3].colormap = &plot::Colormap::Diverging();
+    tiles[3].symmetric = true;
+    const int type = batch.terrain(0, 0), level = batch.terrain(1, 0);
+    plot::ImageGridOptions options;
+    options.title = "episode " + std::to_string(episode) + ", frame " + std::to_string(frame) +
+                    ": " +
+                    (type >= 0 && type < static_cast<int>(info.terrain_types.size())
+                         ? info.terrain_types[type]
+                         : std::to_string(type)) +
+                    ", level " + std::to_string(level);
+    options.columns = 4;
+    const std::string png = dir + "/frame_e" + std::to_string(episode) + "_f" +
+                            std::to_string(frame) + ".png";
+    plot::RenderImageGrid(tiles, options).SavePng(png);
+    spdlog::info("preview: {}", png);
+  }
+}
+
+struct DatasetOptions {
+  ConfigOptions config;
+  std::string out;
+  int samples = 0;
+  std::string preview;
+  std::string checkpoint;
+};
+
+void RunDataset(const DatasetOptions& o) {
+  InstallConsoleLogger();
+  AppConfig config = o.config.Load();
+  if (o.samples > 0) config.dataset.samples = o.samples;
+  std::unique_ptr<MotionDriver> driver;
+  try {
+    if (o.checkpoint.empty()) {
+      driver = std::make_unique<ScriptedDriver>(config.env, config.dataset);
+    } else {
+      driver = std::make_unique<PolicyDriver>(config, o.checkpoint, config.dataset.frame_rate);
+    }
+  } catch (const ConfigError& e) {
+    RethrowWithFile(config.doc, e);
+  }
+  DatasetMetadata metadata =
+      MakeDatasetMetadata(config.sensors, config.env, config.dataset, driver->terrain());
+  metadata.config = config.doc.Dump();
+  metadata.driver = o.checkpoint.empty() ? "scripted_walk" : "policy";
+  metadata.checkpoint = o.checkpoint;
+  if (const auto parent = std::filesystem::path(o.out).parent_path(); !parent.empty()) {
+    std::filesystem::create_directories(parent);
+  }
+  spdlog::info("dataset: {} frames ({} envs, {} frames per episode, driver {}) -> {}",
+               config.dataset.samples, driver->num_envs(), config.dataset.sequence_length,
+               metadata.driver, o.out);
+  DatasetWriter writer(o.out, metadata,
+                       {config.dataset.compression, config.dataset.chunk_frames});
+  ProgressBar bar;
+  RecordProgress last;
+  g_stop.store(false);
+  auto previous = std::signal(SIGINT, OnInterrupt);
+  RecordResult result;
+  try {
+    result = RecordDataset(
+        *driver, config.sensors, config.env.heightmap, config.dataset, config.env.threads, &writer,
+        [&](const RecordProgress& p) {
+          last = p;
+          bar.Update(p);
+        },
+        &g_stop);
+  } catch (const ConfigError& e) {
+    std::signal(SIGINT, previous);
+    RethrowWithFile(config.doc, e);
+  }
+  std::signal(SIGINT, previous);
+  bar.Update(last, true);
+  writer.Finish(config.dataset.train_share, config.dataset.val_share, config.dataset.split_seed,
+                result.interrupted);
+  const double mib = std::filesystem::file_size(o.out) / (1024.0 * 1024.0);
+  spdlog::info("{}{} episodes, {} frames in {:.1f} s ({:.1f} samples/s), {:.1f} MiB: {}",
+               result.interrupted ? "interrupted: finished with " : "", result.episodes,
+               result.frames, result.seconds, result.frames / std::max(result.seconds, 1e-9), mib,
+               o.out);
+  if (!o.preview.empty() && result.episodes > 0) {
+    WritePreview(o.out, o.preview, config.dataset.preview_frames);
+  }
+}
+
+}  // namespace
+
+std::string DefaultDatasetConfigPath() {
+  return ResolveRepoPath("configs/perception/dataset.yaml");
+}
+
+void AddDatasetCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("dataset", "record the perception dataset (HDF5)");
+  auto o = std::make_shared<DatasetOptions>();
+  AddConfigOptions(cmd, &o->config, DefaultDatasetConfigPath());
+  cmd->add_option("--out", o->out, "output file (.h5)")->required();
+  cmd->add_option("--samples", o->samples, "frames to record (overrides dataset.samples)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--preview", o->preview, "write PNG previews of a few frames into DIR");
+  cmd->add_option("--checkpoint", o->checkpoint,
+                  "policy checkpoint driving the robots (default: the scripted walk)");
+  cmd->callback([o]() { RunDataset(*o); });
+}
+
+}  // namespace hmloco::app

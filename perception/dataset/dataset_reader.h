@@ -1,0 +1,104 @@
+// Reads a perception dataset file (layout: dataset_format.h) for the autoencoder and EDS trainers:
+// the episodes of a split, their lengths, random access to fixed-length sequences and a seeded
+// sampler of (episode, start) windows. Refuses, with a DatasetError naming the file, a file that
+// is not complete (the writer was interrupted), of another format or format_version, or missing a
+// dataset or attribute (naming it).
+#pragma once
+
+#include <H5Cpp.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "envs/random.h"
+#include "perception/dataset/dataset_split.h"
+#include "perception/dataset/episode_buffer.h"
+
+namespace hmloco {
+
+class DatasetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct DatasetInfo {
+  DatasetLayout layout;
+  int num_episodes = 0;
+  int64_t num_frames = 0;
+  int sequence_length = 0;
+  double frame_rate = 0.0;
+  bool interrupted = false;
+  double grid_resolution = 0, grid_length = 0, grid_width = 0, grid_offset_x = 0;
+  double grid_base_offset = 0, grid_clip = 0;
+  std::string sensors_config;  // JSON
+  std::string config;          // resolved YAML
+  std::string driver;
+  std::vector<std::string> terrain_types;
+  int terrain_levels = 0;
+};
+
+// One sequence of `length` consecutive frames of one episode. Samples are columns: column t is
+// frame start_frame + t; images are flattened row-major (index row * cols + col), heightmaps in
+// grid order (iy * nx + ix).
+struct SequenceBatch {
+  int episode = -1, start_frame = 0, length = 0;
+  Eigen::MatrixXf depth;       // (depth_rows * depth_cols x length) metres, clean
+  Eigen::MatrixXf range;       // (range_rows * range_cols x length) metres
+  Eigen::MatrixXf range_mask;  // (range_rows * range_cols x length) 1 = measured, 0 = filled
+  Eigen::MatrixXf state;       // (15 x length) state_features.h
+  Eigen::MatrixXf heightmap;   // (num_points x length) metres
+  Eigen::MatrixXi terrain;     // (2 x length) type (column), level
+};
+
+struct SequenceWindow {
+  int episode = 0, start_frame = 0;
+};
+
+class DatasetReader {
+ public:
+  // Opens and checks the file; throws DatasetError naming it.
+  explicit DatasetReader(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  const DatasetInfo& info() const { return info_; }
+  const EpisodeSplit& split() const { return split_; }
+  const std::vector<int>& Episodes(DatasetSplit split) const { return split_.of(split); }
+  int EpisodeLength(int episode) const;
+  int64_t EpisodeFirstRow(int episode) const;
+
+  // Frames start_frame .. start_frame + length - 1 of `episode` into *out (resized on a change of
+  // length only). Throws DatasetError for an out-of-range episode or window.
+  void ReadSequence(int episode, int start_frame, int length, SequenceBatch* out);
+
+ private:
+  H5::DataSet Open(const std::string& name, int rank, const std::vector<hsize_t>& frame_dims);
+  void ReadRows(H5::DataSet& ds, int64_t row, int length, void* out, const H5::DataType& type);
+
+  std::string path_;
+  H5::H5File file_;
+  DatasetInfo info_;
+  EpisodeSplit split_;
+  std::vector<int64_t> first_row_;  // (num_episodes + 1) row of each episode's first frame
+  H5::DataSet depth_, range_, mask_, state_, heightmap_, terrain_;
+  std::vector<uint8_t> mask_scratch_;  // (range_size * length)
+};
+
+// Uniform over all windows of `length` frames that lie within one episode of a split (an episode
+// of L frames has L - length + 1). Seeded: the same seed gives the same windows.
+class SequenceSampler {
+ public:
+  // Throws DatasetError if no episode of the split is at least `length` frames long.
+  SequenceSampler(const DatasetReader& reader, DatasetSplit split, int length, uint64_t seed);
+  int64_t num_windows() const { return cumulative_.empty() ? 0 : cumulative_.back(); }
+  SequenceWindow Next();
+
+ private:
+  std::vector<int> episodes_;        // episodes with at least one window
+  std::vector<int64_t> cumulative_;  // (episodes_) windows up to and including each
+  Rng rng_;
+};
+
+}  // namespace hmloco
