@@ -417,6 +417,14 @@ TEST(TrainingFigures, WritesTrainingAndRewardPngsFromASyntheticRun) {
                                       "iteration time", "throughput", "episode ends"}));
   EXPECT_EQ(panels[0].x_label, "env steps");
   EXPECT_EQ(panels[2].series.size(), 2u);
+  // A run killed before its first row: a header only still gives a figure, its panels empty.
+  const fs::path fresh = dir / "fresh";
+  fs::create_directories(fresh);
+  WriteFile(fresh / "metrics.csv", "iteration,env_steps,mean_reward\n");
+  const std::vector<std::string> fresh_written =
+      WriteTrainingFigures(fresh.string(), fresh.string());
+  ASSERT_EQ(fresh_written.size(), 1u);  // no reward/ columns: no rewards.png
+  EXPECT_EQ(ReadPng(fresh_written[0]).width, 560 + 24);
   // Without the run's metrics the error names the expected path.
   try {
     WriteTrainingFigures((dir / "plots").string(), (dir / "plots").string());
