@@ -63,10 +63,10 @@ void RunRender(const RenderOptions& o) {
   }
   if (!(o.seconds > 0.0)) throw std::invalid_argument("render: --seconds must be > 0");
   VideoWriter::RequireFfmpeg(o.ffmpeg);  // before the minutes of work a video may take
-  AppConfig config = o.random_policy
-                         ? LoadAppConfig(o.config.empty() ? DefaultEnvConfigPath() : o.config,
-                                         o.overrides)
-                         : LoadCheckpointConfig(o.checkpoint, o.config, o.overrides);
+  AppConfig config =
+      o.random_policy
+          ? LoadAppConfig(o.config.empty() ? DefaultEnvConfigPath() : o.config, o.overrides)
+          : LoadCheckpointConfig(o.checkpoint, o.config, o.overrides);
   config.env.num_envs = 1;
 
   std::unique_ptr<ActorCritic> policy;
@@ -74,11 +74,10 @@ void RunRender(const RenderOptions& o) {
   auto env = MakeVecEnv(config);
   if (policy && (policy->actor_obs_dim() != env->policy_obs_dim() ||
                  policy->action_dim() != env->action_dim())) {
-    throw std::runtime_error(o.checkpoint + ": policy expects " +
-                             std::to_string(policy->actor_obs_dim()) + " observations and " +
-                             std::to_string(policy->action_dim()) + " actions, the env gives " +
-                             std::to_string(env->policy_obs_dim()) + " and " +
-                             std::to_string(env->action_dim()));
+    throw std::runtime_error(
+        o.checkpoint + ": policy expects " + std::to_string(policy->actor_obs_dim()) +
+        " observations and " + std::to_string(policy->action_dim()) + " actions, the env gives " +
+        std::to_string(env->policy_obs_dim()) + " and " + std::to_string(env->action_dim()));
   }
 
   // One frame every `stride` control steps.
@@ -158,13 +157,13 @@ void RunRender(const RenderOptions& o) {
     encode_s += Seconds(t2, t3);
   }
   video.Close();
-  spdlog::info("{} frames of {} x {} at {} fps ({:.1f} s{}): per frame {:.1f} ms render + "
-               "readback, {:.1f} ms simulation + policy, {:.1f} ms encoding",
-               frames, o.width, o.height, o.fps, frames / static_cast<double>(o.fps),
-               episodes_started > 0
-                   ? ", " + std::to_string(episodes_started) + " episode restart(s)"
-                   : std::string(),
-               1e3 * render_s / frames, 1e3 * step_s / frames, 1e3 * encode_s / frames);
+  spdlog::info(
+      "{} frames of {} x {} at {} fps ({:.1f} s{}): per frame {:.1f} ms render + "
+      "readback, {:.1f} ms simulation + policy, {:.1f} ms encoding",
+      frames, o.width, o.height, o.fps, frames / static_cast<double>(o.fps),
+      episodes_started > 0 ? ", " + std::to_string(episodes_started) + " episode restart(s)"
+                           : std::string(),
+      1e3 * render_s / frames, 1e3 * step_s / frames, 1e3 * encode_s / frames);
   std::cout << "video: " << fs::absolute(o.out).string() << std::endl;
   if (strip) {
     CreateParent(o.strip);

@@ -12,16 +12,16 @@ FrameStrip::FrameStrip(int width, int height, int count, int total_frames, int d
       width / std::max(downscale, 1) == 0 || height / std::max(downscale, 1) == 0) {
     throw std::invalid_argument(
         "frame strip: need positive sizes, 1 <= count <= total frames and a downscale that "
-        "leaves pixels; got " + std::to_string(width) + " x " + std::to_string(height) + ", " +
-        std::to_string(count) + " of " + std::to_string(total_frames) + " frames, downscale " +
-        std::to_string(downscale));
+        "leaves pixels; got " +
+        std::to_string(width) + " x " + std::to_string(height) + ", " + std::to_string(count) +
+        " of " + std::to_string(total_frames) + " frames, downscale " + std::to_string(downscale));
   }
   tile_w_ = width / downscale;
   tile_h_ = height / downscale;
   for (int k = 0; k < count; ++k) {
     const int index = count == 1 ? (total_frames - 1) / 2
-                                 : static_cast<int>(std::lround(
-                                       static_cast<double>(k) * (total_frames - 1) / (count - 1)));
+                                 : static_cast<int>(std::lround(static_cast<double>(k) *
+                                                                (total_frames - 1) / (count - 1)));
     indices_.push_back(index);
   }
   tiles_.assign(count, std::vector<unsigned char>(static_cast<size_t>(tile_w_) * tile_h_ * 3, 0));

@@ -9,8 +9,8 @@
 namespace hmloco::app {
 
 struct VideoOptions {
-  std::string ffmpeg = "ffmpeg";  // a name searched on PATH, or a path
-  int crf = 20;                   // x264 constant rate factor: lower is better, 18-28 typical
+  std::string ffmpeg = "ffmpeg";    // a name searched on PATH, or a path
+  int crf = 20;                     // x264 constant rate factor: lower is better, 18-28 typical
   std::string preset = "veryfast";  // x264 speed preset
 };
 

@@ -10,13 +10,13 @@
 namespace hmloco {
 
 struct FollowCameraConfig {
-  double distance = 3.0;        // m from the look-at point
-  double elevation_deg = -20;   // negative: looking down
+  double distance = 3.0;       // m from the look-at point
+  double elevation_deg = -20;  // negative: looking down
   // MuJoCo convention: the direction the camera looks, counter-clockwise from +x. With
   // follow_yaw it is relative to the base heading (0: from straight behind).
   double azimuth_deg = 45;
   bool follow_yaw = true;
-  double lookat_height = -0.2;  // look-at point relative to the base height (m)
+  double lookat_height = -0.2;   // look-at point relative to the base height (m)
   double time_constant_s = 0.3;  // low-pass of position and yaw; 0 follows rigidly
 };
 

@@ -8,8 +8,8 @@ namespace hmloco {
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderConfig& config)
     : model_(model), config_(config) {
-  if (config.width <= 0 || config.height <= 0 ||
-      config.width > model->vis.global.offwidth || config.height > model->vis.global.offheight) {
+  if (config.width <= 0 || config.height <= 0 || config.width > model->vis.global.offwidth ||
+      config.height > model->vis.global.offheight) {
     throw std::invalid_argument(
         "render size " + std::to_string(config.width) + " x " + std::to_string(config.height) +
         " must be positive and fit the model's offscreen buffer " +
@@ -18,8 +18,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderConfig& c
   }
   if (config.max_geoms < model->ngeom) {
     throw std::invalid_argument("render max_geoms " + std::to_string(config.max_geoms) +
-                                " is below the model's " + std::to_string(model->ngeom) +
-                                " geoms");
+                                " is below the model's " + std::to_string(model->ngeom) + " geoms");
   }
   OsMesaContext::LimitRasterizerThreads(config.rasterizer_threads);
   gl_ = std::make_unique<OsMesaContext>(config.width, config.height);
@@ -55,8 +54,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 void OffscreenRenderer::UpdateScene(const mjData* data, mjvCamera* camera) {
   // mjv_updateScene takes mjData* but only uses its stack as scratch.
-  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, camera, mjCAT_ALL,
-                  &scene_);
+  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, camera, mjCAT_ALL, &scene_);
 }
 
 void OffscreenRenderer::Render() {
@@ -70,8 +68,8 @@ void OffscreenRenderer::ReadPixels(unsigned char* rgb, float* depth) {
   if (rgb == nullptr && depth == nullptr) return;
   gl_->MakeCurrent();
   const mjrRect viewport = {0, 0, config_.width, config_.height};
-  mjr_readPixels(rgb ? rgb_rows_.data() : nullptr, depth ? depth_rows_.data() : nullptr,
-                 viewport, &context_);
+  mjr_readPixels(rgb ? rgb_rows_.data() : nullptr, depth ? depth_rows_.data() : nullptr, viewport,
+                 &context_);
   const int w = config_.width, h = config_.height;
   if (rgb != nullptr) {
     const size_t row = static_cast<size_t>(w) * 3;

@@ -24,7 +24,7 @@ struct RenderConfig {
   // G1's visual geoms (1), not its collision geoms (3).
   unsigned geom_groups = 0b111;
   unsigned site_groups = 0b111;  // sites drawn, bit g = group g (depth users: 0)
-  int max_geoms = 5000;  // model geoms + overlay geoms the scene can hold
+  int max_geoms = 5000;          // model geoms + overlay geoms the scene can hold
   // llvmpipe rasterizer threads (LP_NUM_THREADS) if the user did not set them; 0 leaves Mesa's
   // default (one per core). Applies only before the process's first GL context.
   int rasterizer_threads = 0;

@@ -15,8 +15,9 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
   }
   context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (context_ == nullptr) {
-    throw std::runtime_error("OSMesaCreateContextExt failed: no software OpenGL context (is "
-                             "libosmesa6 installed?)");
+    throw std::runtime_error(
+        "OSMesaCreateContextExt failed: no software OpenGL context (is "
+        "libosmesa6 installed?)");
   }
   buffer_.resize(static_cast<size_t>(width) * height * 4);
   MakeCurrent();

@@ -21,8 +21,8 @@ mjvGeom* NextGeom(mjvScene* scene, int type, const mjtNum size[3], const mjtNum 
 
 }  // namespace
 
-bool AddArrow(mjvScene* scene, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-              double width, const Rgba& rgba) {
+bool AddArrow(mjvScene* scene, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double width,
+              const Rgba& rgba) {
   if ((to - from).norm() < kMinArrowLength) return false;
   const mjtNum size[3] = {width, width, 1.0};
   mjvGeom* g = NextGeom(scene, mjGEOM_ARROW, size, from.data(), rgba);

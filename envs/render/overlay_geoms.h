@@ -14,8 +14,8 @@ using Rgba = std::array<float, 4>;
 
 // An arrow from `from` to `to` (world frame, m) with shaft radius `width`. Returns false (and
 // adds nothing) when the scene is full or the arrow is shorter than 1 mm.
-bool AddArrow(mjvScene* scene, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-              double width, const Rgba& rgba);
+bool AddArrow(mjvScene* scene, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double width,
+              const Rgba& rgba);
 
 // One sphere of `radius` per column of `centers` (3 x n, world frame). Returns how many were
 // added (fewer than n only when the scene fills up).

@@ -16,13 +16,13 @@
 namespace hmloco {
 
 struct RobotOverlayConfig {
-  double arrow_scale = 1.0;    // arrow length per m/s
-  double arrow_width = 0.02;   // shaft radius (m)
-  double arrow_height = 0.6;   // arrows start this far above the base (above the head)
+  double arrow_scale = 1.0;     // arrow length per m/s
+  double arrow_width = 0.02;    // shaft radius (m)
+  double arrow_height = 0.6;    // arrows start this far above the base (above the head)
   double point_radius = 0.015;  // heightmap sphere radius (m)
-  Rgba command_rgba = {0.1f, 0.85f, 0.1f, 1.0f};   // green: commanded velocity
-  Rgba velocity_rgba = {0.15f, 0.35f, 1.0f, 1.0f};  // blue: actual base velocity
-  std::array<Rgba, 2> heightmap_rgba = {{{1.0f, 0.55f, 0.0f, 1.0f},     // orange: layer 0
+  Rgba command_rgba = {0.1f, 0.85f, 0.1f, 1.0f};                       // green: commanded velocity
+  Rgba velocity_rgba = {0.15f, 0.35f, 1.0f, 1.0f};                     // blue: actual base velocity
+  std::array<Rgba, 2> heightmap_rgba = {{{1.0f, 0.55f, 0.0f, 1.0f},    // orange: layer 0
                                          {0.0f, 0.85f, 0.9f, 1.0f}}};  // cyan: layer 1
 };
 

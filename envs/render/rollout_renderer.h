@@ -51,8 +51,7 @@ class RolloutRenderer {
   // Moves the camera dt seconds towards the robot, draws `data` with the overlays and returns the
   // frame, (height x width x 3) RGB, top row first; valid until the next call.
   const std::vector<unsigned char>& RenderFrame(const mjData* data, const RobotState& state,
-                                                std::span<const HeightmapLayer> layers,
-                                                double dt);
+                                                std::span<const HeightmapLayer> layers, double dt);
 
   int width() const { return renderer_.width(); }
   int height() const { return renderer_.height(); }

@@ -1,8 +1,6 @@
 // VideoWriter through the ffmpeg binary (checked with ffprobe: codec, size, frame count, pixel
 // values), the atomic finish, clear errors for a missing ffmpeg and a failing encoder, and the
 // frame strip's choice of frames, downscaling and PNG.
-#include "app/video/video_writer.h"
-
 #include <gtest/gtest.h>
 #include <png.h>
 #include <unistd.h>
@@ -15,6 +13,7 @@
 #include <vector>
 
 #include "app/video/frame_strip.h"
+#include "app/video/video_writer.h"
 
 namespace hmloco::app {
 namespace {
@@ -71,10 +70,11 @@ TEST_F(VideoTest, WritesAnH264Mp4WithTheRightSizeAndFrameCount) {
   ASSERT_TRUE(fs::exists(path));
   EXPECT_FALSE(fs::exists(path + ".tmp.mp4"));
   EXPECT_FALSE(fs::exists(path + ".tmp.log"));
-  const std::string probe =
-      ReadCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-          "stream=codec_name,width,height,nb_read_frames,pix_fmt,r_frame_rate -of "
-          "default=noprint_wrappers=1 '" + path + "'");
+  const std::string probe = ReadCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,nb_read_frames,pix_fmt,r_frame_rate -of "
+      "default=noprint_wrappers=1 '" +
+      path + "'");
   EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
   EXPECT_NE(probe.find("width=64"), std::string::npos) << probe;
   EXPECT_NE(probe.find("height=48"), std::string::npos) << probe;
@@ -83,10 +83,13 @@ TEST_F(VideoTest, WritesAnH264Mp4WithTheRightSizeAndFrameCount) {
   EXPECT_NE(probe.find("nb_read_frames=10"), std::string::npos) << probe;
 
   // Decoded frame 5: red 100, green 200 on top / 40 below, blue 100, within lossy tolerance.
-  const std::string raw = ReadCommand("ffmpeg -v error -i '" + path +
-                              "' -vf 'select=eq(n\\,5)' -vframes 1 -f rawvideo -pix_fmt rgb24 -");
+  const std::string raw =
+      ReadCommand("ffmpeg -v error -i '" + path +
+                  "' -vf 'select=eq(n\\,5)' -vframes 1 -f rawvideo -pix_fmt rgb24 -");
   ASSERT_EQ(raw.size(), 64u * 48 * 3);
-  auto at = [&](int r, int c, int k) { return static_cast<unsigned char>(raw[(r * 64 + c) * 3 + k]); };
+  auto at = [&](int r, int c, int k) {
+    return static_cast<unsigned char>(raw[(r * 64 + c) * 3 + k]);
+  };
   EXPECT_NEAR(at(10, 30, 0), 100, 12);
   EXPECT_NEAR(at(10, 30, 1), 200, 12);
   EXPECT_NEAR(at(40, 30, 1), 40, 12);
@@ -98,8 +101,10 @@ TEST_F(VideoTest, OddSizesArePaddedToEven) {
   VideoWriter video(path, 33, 21, 10);
   for (int k = 0; k < 3; ++k) video.Write(SyntheticFrame(33, 21, k).data());
   video.Close();
-  const std::string probe = ReadCommand("ffprobe -v error -show_entries stream=width,height -of "
-                                "default=noprint_wrappers=1 '" + path + "'");
+  const std::string probe = ReadCommand(
+      "ffprobe -v error -show_entries stream=width,height -of "
+      "default=noprint_wrappers=1 '" +
+      path + "'");
   EXPECT_NE(probe.find("width=34"), std::string::npos) << probe;
   EXPECT_NE(probe.find("height=22"), std::string::npos) << probe;
 }

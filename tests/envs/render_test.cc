@@ -80,7 +80,8 @@ TEST(OffscreenRenderer, RendersTheSceneWithManyColors) {
   std::vector<unsigned char> rgb(160 * 120 * 3);
   renderer.ReadPixels(rgb.data(), nullptr);
   std::set<int> colors;
-  for (size_t i = 0; i < rgb.size(); i += 3) colors.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+  for (size_t i = 0; i < rgb.size(); i += 3)
+    colors.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
   EXPECT_GT(colors.size(), 50u);
 
   // The robot is in the middle of the view: hiding its geom group changes the centre pixels.
@@ -229,8 +230,8 @@ TEST(OverlayGeoms, AreCountedInTheSceneAndStopWhenItIsFull) {
   // Two places left.
   EXPECT_EQ(AddSpheres(scene, points, 0.01, oc.heightmap_rgba[1]), scene->maxgeom - base - 168);
   EXPECT_EQ(scene->ngeom, scene->maxgeom);
-  EXPECT_FALSE(AddArrow(scene, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 0.01,
-                        oc.command_rgba));
+  EXPECT_FALSE(
+      AddArrow(scene, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 0.01, oc.command_rgba));
   EXPECT_EQ(scene->ngeom, scene->maxgeom);
 }
 
