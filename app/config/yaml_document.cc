@@ -75,11 +75,19 @@ void YamlDocument::Merge(YAML::Node target, const YAML::Node& source, const std:
     if (kv.second.IsMap() && existing.IsMap()) {
       Merge(existing, kv.second, child_path, origin);
     } else {
-      target[key] = YAML::Clone(kv.second);
-      // Drop the origins of what was replaced, then record this one.
+      // Drop the origins of what is replaced, then record this one.
       for (auto it = origins_.lower_bound(child_path + ".");
            it != origins_.end() && it->first.rfind(child_path + ".", 0) == 0;) {
         it = origins_.erase(it);
+      }
+      if (kv.second.IsMap()) {
+        // A new mapping is merged key by key into an empty one, so that every nested key
+        // records this origin: a later file that merges into the mapping must not take over
+        // the origin of the keys it does not set.
+        target[key] = YAML::Node(YAML::NodeType::Map);
+        Merge(target[key], kv.second, child_path, origin);
+      } else {
+        target[key] = YAML::Clone(kv.second);
       }
     }
     origins_[child_path] = origin;
