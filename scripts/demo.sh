@@ -10,12 +10,9 @@ export OMP_WAIT_POLICY=passive
 run_dir="runs/demo-$(date +%Y%m%d-%H%M%S)"
 build/hmloco train --config configs/train/flat.yaml --run-dir "$run_dir" "$@"
 build/hmloco eval --checkpoint "$run_dir/checkpoint.h5" --episodes 20 --json | tee "$run_dir/eval_summary.json"
-if build/hmloco --help | grep -q render; then
-  build/hmloco render --checkpoint "$run_dir/checkpoint.h5" --out "$run_dir/rollout.mp4" --seconds 10
-fi
-if build/hmloco --help | grep -q plot; then
-  build/hmloco plot "$run_dir"
-fi
+build/hmloco render --checkpoint "$run_dir/checkpoint.h5" --out "$run_dir/rollout.mp4" --seconds 10 \
+  --strip "$run_dir/rollout_strip.png"
+build/hmloco plot "$run_dir"
 echo
 echo "Everything is in $run_dir:"
 ls -1 "$run_dir"
