@@ -2,7 +2,9 @@
 # over the whole terrain curriculum, every type and level, recording at 10 Hz the clean depth
 # image, the filtered LiDAR range image and mask, the 15-d state and the ground-truth heightmap
 # (layout: perception/dataset/dataset_format.h). Sized to finish in about 10 minutes on the
-# 2-core development machine; the paper's scale is `--samples 400000` (or dataset.samples).
+# 2-core development machine (measured ~60 samples/s with 4 envs on a loaded host: 32000 frames
+# in ~9 min, ~1.4 GB at ~45 KB/frame); the paper's scale is `--samples 400000` (or
+# dataset.samples).
 defaults: [../env/default.yaml]
 
 env:
@@ -39,7 +41,7 @@ sensors:
     dropout_prob: 0.01
 
 dataset:
-  samples: 6000          # frames, rounded up to whole episodes
+  samples: 32000         # frames, rounded up to whole episodes (500 episodes)
   sequence_length: 64    # 6.4 s episodes at 10 Hz, then a respawn on the next tile
   frame_rate: 10.0
   train_share: 0.70      # split by episode
