@@ -66,7 +66,7 @@ ppo:
   entropy_coef: 0.008
   gamma: 0.99
   lam: 0.95
-  max_iterations: 100
+  max_iterations: 300
 
 runner:
   name: flat
