@@ -104,7 +104,7 @@ VecEnv::VecEnv(const EnvConfig& config) : config_(config) {
   heightmap_gt_ = &heightmap_;
   heightmap_context_ = {model_.get(), &data_, &states_, terrain_.get(), &spec_.heightmap_grid,
                         &config_.heightmap, n, static_cast<unsigned>(config.seed),
-                        config.sim.dt * config.sim.decimation};
+                        config.sim.dt * config.sim.decimation, threads_};
   if (policy_heightmap) {
     heightmap_source_ = MakeHeightmapSource(config.heightmap.source, heightmap_context_);
     heightmap_source_->Allocate(heightmap_context_);

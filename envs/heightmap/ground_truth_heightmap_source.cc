@@ -45,7 +45,7 @@ void GroundTruthHeightmapSource::Compute(Eigen::Ref<Eigen::MatrixXd> out) {
   const std::vector<RobotState>& states = *context_.states;
   const Eigen::Index stride = out.outerStride();
   double* base = out.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(std::max(1, context_.threads))
   for (int env = 0; env < context_.num_envs; ++env) {
     SampleGroundTruthHeightmap(*context_.terrain, *context_.grid, *context_.config,
                                states[env].base_pos_w, states[env].base_yaw, base + env * stride);

@@ -29,6 +29,7 @@ struct HeightmapContext {
   int num_envs = 0;
   unsigned seed = 0;
   double step_dt = 0.02;
+  int threads = 1;  // OpenMP threads for per-env loops (the env's thread count)
 };
 
 // Writes the exact terrain heights at the grid points of one env into `out` (num_points),

@@ -58,7 +58,7 @@ void NoisyHeightmapSource::Compute(Eigen::Ref<Eigen::MatrixXd> out) {
   const int n = context_.grid->num_points();
   const Eigen::Index stride = out.outerStride();
   double* base = out.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(std::max(1, context_.threads))
   for (int env = 0; env < context_.num_envs; ++env) {
     double* v = base + env * stride;
     SampleGroundTruthHeightmap(*context_.terrain, *context_.grid, config, states[env].base_pos_w,
