@@ -37,6 +37,7 @@ int RunCli(int argc, char** argv) {
   AddPlotCommand(app);
   AddRenderCommand(app);
   AddDatasetCommand(app);
+  AddEvalEdsCommand(app);
   AddBenchCommand(app);
   try {
     app.parse(argc, argv);

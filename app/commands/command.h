@@ -30,6 +30,7 @@ void AddEvalCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
+void AddEvalEdsCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);
 void AddBenchEdsCommand(CLI::App& bench);

@@ -1,0 +1,85 @@
+#include "app/plot/heightmap_error_plots.h"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "app/plot/image_grid.h"
+
+namespace hmloco::plot {
+namespace {
+
+constexpr float kCm = 100.0f;
+
+void CheckSize(Eigen::Index size, int nx, int ny, const char* what) {
+  if (size != static_cast<Eigen::Index>(nx) * ny) {
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(size) +
+                                " values for a " + std::to_string(nx) + " x " +
+                                std::to_string(ny) + " grid");
+  }
+}
+
+}  // namespace
+
+Canvas CellErrorFigure(const Eigen::VectorXd& cell_mae_cm, const Eigen::VectorXd& cell_bias_cm,
+                       int nx, int ny, const std::string& title) {
+  CheckSize(cell_mae_cm.size(), nx, ny, "CellErrorFigure: cell_mae_cm");
+  CheckSize(cell_bias_cm.size(), nx, ny, "CellErrorFigure: cell_bias_cm");
+  std::vector<ImageTile> tiles(2);
+  tiles[0].title = "MAE (cm)";
+  tiles[0].image = HeightmapImage(cell_mae_cm, nx, ny);
+  tiles[0].colormap = &Colormap::Magma();
+  tiles[0].vmin = 0.0;
+  tiles[1].title = "bias (cm)";
+  tiles[1].image = HeightmapImage(cell_bias_cm, nx, ny);
+  tiles[1].colormap = &Colormap::Diverging();
+  tiles[1].symmetric = true;
+  ImageGridOptions options;
+  options.title = title;
+  options.max_tile_width = 360;
+  options.max_tile_height = 360;
+  return RenderImageGrid(tiles, options);
+}
+
+Canvas HeightmapComparisonFigure(const std::vector<HeightmapComparisonRow>& rows, int nx, int ny,
+                                 const std::string& title) {
+  std::vector<ImageTile> tiles;
+  ImageGridOptions options;
+  options.title = title;
+  options.columns = 3;
+  options.max_tile_width = 240;
+  options.max_tile_height = 240;
+  for (const HeightmapComparisonRow& row : rows) {
+    CheckSize(row.pred.size(), nx, ny, "HeightmapComparisonFigure: pred");
+    CheckSize(row.target.size(), nx, ny, "HeightmapComparisonFigure: target");
+    const Eigen::VectorXf truth = row.target * kCm, pred = row.pred * kCm;
+    const Eigen::VectorXf error = (pred - truth).cwiseAbs();
+    double lo = std::min(truth.minCoeff(), pred.minCoeff());
+    double hi = std::max(truth.maxCoeff(), pred.maxCoeff());
+    if (hi - lo < 1.0) {  // flat ground: a 1 cm range keeps the colour bar readable
+      const double mid = 0.5 * (lo + hi);
+      lo = mid - 0.5;
+      hi = mid + 0.5;
+    }
+    ImageTile t;
+    t.title = "true (cm)";
+    t.image = HeightmapImage(truth, nx, ny);
+    t.vmin = lo;
+    t.vmax = hi;
+    tiles.push_back(t);
+    t.title = "predicted (cm)";
+    t.image = HeightmapImage(pred, nx, ny);
+    tiles.push_back(t);
+    ImageTile e;
+    e.title = fmt::format("|error| (cm), MAE {:.2f}", error.mean());
+    e.image = HeightmapImage(error, nx, ny);
+    e.colormap = &Colormap::Magma();
+    e.vmin = 0.0;
+    tiles.push_back(e);
+    options.row_labels.push_back(row.label);
+  }
+  return RenderImageGrid(tiles, options);
+}
+
+}  // namespace hmloco::plot
