@@ -56,6 +56,10 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
   c.SetDouble("physics_dt", spec.physics_dt);
   c.SetDouble("decimation", spec.decimation);
   c.SetDouble("control_hz", 1.0 / spec.step_dt);
+  c.SetDouble("gait_period_s", config.commands.gait_period_s);
+  c.SetString("gait_phase",
+              "obs gait_phase = [sin, cos](2 pi phase), phase = episode time / gait_period_s mod 1, "
+              "0 at reset");
   AddGroup("policy", config.policy_obs, spec.policy_slices, spec.policy_obs_dim, &c);
   AddGroup("critic", config.critic_obs, spec.critic_slices, spec.critic_obs_dim, &c);
   const HeightmapGrid& g = spec.heightmap_grid;

@@ -95,7 +95,9 @@ struct HeightmapConfig {
   // base_offset 0.78 (the base-height target) a robot standing on flat ground reads ~0.
   double base_offset = 0.78;
   HeightmapNoiseConfig noise;
-  std::string eds_model;                // model file for source: eds
+  // EDS model file for source: eds (written by hmloco train-eds; relative to the working
+  // directory). Its grid must be this grid, its image sizes the sensors' (perception/eds/source).
+  std::string eds_model;
 };
 
 struct CommandConfig {
@@ -106,6 +108,9 @@ struct CommandConfig {
   double standing_share = 0.02;         // share of envs commanded to stand still
   bool heading_mode = false;            // wz from a heading target
   double heading_stiffness = 0.5;       // wz = stiffness * heading error (clipped to range)
+  // Period of the gait clock that the gait_phase observation and the feet_gait reward share:
+  // a fixed rhythm to step to makes stepping far quicker to discover than air-time alone.
+  double gait_period_s = 0.8;
 };
 
 struct RewardTermConfig {

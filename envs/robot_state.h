@@ -57,6 +57,9 @@ struct RobotState {
   bool terminated = false;       // this step ended the episode by a termination (not a time-out)
   double step_dt = 0.02;         // control period (s)
   int episode_step = 0;
+  // Gait clock in [0, 1): episode time / commands.gait_period_s, mod 1. The left foot's phase;
+  // the right foot's is half a period later.
+  double gait_phase = 0.0;
 
   void Allocate(int num_joints) {
     for (Eigen::VectorXd* v : {&joint_pos, &joint_pos_rel, &joint_vel, &joint_acc, &torque,

@@ -248,6 +248,7 @@ void VecEnv::StepEnv(int env, const float* action) {
   slot.warnings = warnings;
   updater_->Update(d, *terrain_, spec_.step_dt, &s);
   ++s.episode_step;
+  s.gait_phase = std::fmod(s.episode_step * spec_.step_dt / config_.commands.gait_period_s, 1.0);
   const EpisodeEnd end = CheckTermination(env, unstable);
   s.terminated = end != EpisodeEnd::kNone && end != EpisodeEnd::kTimeOut;
   const auto t2 = Clock::now();

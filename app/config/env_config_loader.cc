@@ -73,6 +73,9 @@ void ReadHeightmap(ConfigReader r, HeightmapConfig* c) {
   r.Get("clip", &c->clip, 0.0, 100.0);
   r.Get("base_offset", &c->base_offset, -10.0, 10.0);
   r.Get("eds_model", &c->eds_model);
+  if (c->enabled && c->source == "eds" && c->eds_model.empty()) {
+    r.Fail("eds_model", "source 'eds' needs a model file (written by hmloco train-eds)");
+  }
   ConfigReader n = r.Child("noise");
   n.Get("std", &c->noise.std, 0.0, 10.0);
   n.Get("offset_std", &c->noise.offset_std, 0.0, 10.0);
@@ -95,6 +98,7 @@ void ReadCommands(ConfigReader r, CommandConfig* c) {
   r.Get("standing_share", &c->standing_share, 0.0, 1.0);
   r.Get("heading_mode", &c->heading_mode);
   r.Get("heading_stiffness", &c->heading_stiffness, 0.0, 100.0);
+  r.Get("gait_period_s", &c->gait_period_s, 0.1, 10.0);
   r.Finish();
 }
 

@@ -107,6 +107,7 @@ void RobotStateUpdater::Reset(const mjData* d, const TerrainMap& terrain, RobotS
   s->illegal_contact = false;
   s->terminated = false;
   s->episode_step = 0;
+  s->gait_phase = 0.0;
 }
 
 void RobotStateUpdater::Update(const mjData* d, const TerrainMap& terrain, double dt,

@@ -1,6 +1,7 @@
 #include "envs/observations/observation_manager.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace hmloco {
@@ -38,6 +39,11 @@ std::vector<std::pair<std::string, ObservationTermDef>> ObservationTermCatalog(i
       {"last_action", {num_joints, [](const ObservationInput& in, double* o) {
                          CopyVector(in.state->action, o);
                        }}},
+      // The gait clock as a point on the unit circle, continuous across the period boundary.
+      {"gait_phase", {2, [](const ObservationInput& in, double* o) {
+                        const double angle = 2.0 * M_PI * in.state->gait_phase;
+                        o[0] = std::sin(angle), o[1] = std::cos(angle);
+                      }}},
   };
   if (num_points > 0) {
     catalog.push_back({"heightmap", {num_points, [num_points](const ObservationInput& in,

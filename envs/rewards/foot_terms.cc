@@ -65,4 +65,28 @@ std::unique_ptr<RewardTerm> MakeFeetSlide(const RewardTermConfig& c, const Rewar
   });
 }
 
+// Number of feet (0..2) whose contact matches the gait clock: the left foot should be in stance
+// while gait_phase < stance_share, the right foot half a period later (unitree rl_gym's
+// "contact" reward). For standing commands both feet should be down.
+std::unique_ptr<RewardTerm> MakeFeetGait(const RewardTermConfig& c, const RewardSetup&) {
+  TermParams p(c);
+  const double stance_share = p.PositiveNumber("stance_share", 0.55);
+  const double command_threshold = p.NonNegativeNumber("command_threshold", 0.1);
+  p.CheckNoUnknown();
+  if (stance_share >= 1.0) {
+    throw ConfigError("rewards." + c.name + ".stance_share",
+                      "must be in (0, 1), got " + std::to_string(stance_share));
+  }
+  return MakeLambdaTerm([stance_share, command_threshold](const RobotState& s) {
+    const bool standing = IsStandingCommand(s.command, command_threshold);
+    double matches = 0.0;
+    for (int foot = 0; foot < 2; ++foot) {
+      const double phase = std::fmod(s.gait_phase + 0.5 * foot, 1.0);
+      const bool stance = standing || phase < stance_share;
+      matches += s.feet[foot].in_contact == stance ? 1.0 : 0.0;
+    }
+    return matches;
+  });
+}
+
 }  // namespace hmloco

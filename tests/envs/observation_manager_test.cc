@@ -100,6 +100,24 @@ TEST(ObservationGroup, ValuesFollowTheSlices) {
   for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(at(4, k), static_cast<float>(in.state.base_lin_vel_b[k]));
 }
 
+TEST(ObservationGroup, GaitPhaseIsAPointOnTheUnitCircle) {
+  ObservationGroupConfig c;
+  c.terms = {Term("gait_phase")};
+  ObservationGroup g("observations.policy", c, kJoints, kPoints, false);
+  ASSERT_EQ(g.dim(), 2);
+  g.Allocate(1);
+  Rng rng(1);
+  Input in = MakeInput(0.0);
+  const double phases[] = {0.0, 0.25, 0.5, 0.999};
+  const float sin_cos[][2] = {{0.0f, 1.0f}, {1.0f, 0.0f}, {0.0f, -1.0f}, {-0.0062831f, 0.99998f}};
+  for (int k = 0; k < 4; ++k) {
+    in.state.gait_phase = phases[k];
+    const std::vector<float> out = Compute(&g, 0, in, true, &rng);
+    EXPECT_NEAR(out[0], sin_cos[k][0], 1e-5) << phases[k];
+    EXPECT_NEAR(out[1], sin_cos[k][1], 1e-5) << phases[k];
+  }
+}
+
 TEST(ObservationGroup, HistoryStacksOldestFirstAndResetFillsWithTheCurrentFrame) {
   ObservationGroupConfig c;
   c.history = 3;

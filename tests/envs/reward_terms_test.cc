@@ -425,6 +425,34 @@ TEST(RewardTerms, FeetSlideCountsOnlyFeetInContact) {
   EXPECT_NEAR(term->Compute(s), 2.5, 1e-12);
 }
 
+TEST(RewardTerms, FeetGaitCountsFeetWhoseContactMatchesTheClock) {
+  auto term = Build("feet_gait");  // stance_share 0.55
+  RobotState s = MakeState();
+  s.command.vx = 1.0;  // walking
+  s.gait_phase = 0.2;  // left in stance (0.2 < 0.55), right in swing (0.7 >= 0.55)
+  s.feet[0].in_contact = true, s.feet[1].in_contact = false;
+  EXPECT_EQ(term->Compute(s), 2.0);
+  s.feet[1].in_contact = true;  // right foot down too early
+  EXPECT_EQ(term->Compute(s), 1.0);
+  s.feet[0].in_contact = false;  // both wrong
+  EXPECT_EQ(term->Compute(s), 0.0);
+  s.gait_phase = 0.6;  // left swings (0.6), right stands (0.1): the current contacts match
+  EXPECT_EQ(term->Compute(s), 2.0);
+  s.gait_phase = 0.52;  // left still in stance (0.52), right too (0.02): double support
+  s.feet[0].in_contact = true;
+  EXPECT_EQ(term->Compute(s), 2.0);
+  // A standing command wants both feet down whatever the clock says.
+  s.command = VelocityCommand{};
+  s.gait_phase = 0.8;
+  EXPECT_EQ(term->Compute(s), 2.0);
+  s.feet[1].in_contact = false;
+  EXPECT_EQ(term->Compute(s), 1.0);
+  auto short_stance = Build("feet_gait", {{"stance_share", 0.4}});
+  s.command.vx = 1.0;
+  s.gait_phase = 0.45;  // left now in swing, right (0.95) in swing: only the right matches
+  EXPECT_EQ(short_stance->Compute(s), 1.0);
+}
+
 // ---- parameters ----
 
 TEST(RewardTerms, BadParametersNameTheirPath) {
@@ -441,6 +469,7 @@ TEST(RewardTerms, BadParametersNameTheirPath) {
   EXPECT_EQ(BuildErrorPath("feet_air_time", {{"threshold", NAN}}),
             "rewards.feet_air_time.threshold");
   EXPECT_EQ(BuildErrorPath("feet_slide", {{"scale", 2.0}}), "rewards.feet_slide.scale");
+  EXPECT_EQ(BuildErrorPath("feet_gait", {{"stance_share", 1.0}}), "rewards.feet_gait.stance_share");
   EXPECT_EQ(BuildErrorPath("termination", {}, {{"joints", "knee"}}), "rewards.termination.joints");
   EXPECT_EQ(BuildErrorPath("joint_deviation", {{"joints", 3.0}}), "rewards.joint_deviation.joints");
   try {
