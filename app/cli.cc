@@ -37,6 +37,8 @@ int RunCli(int argc, char** argv) {
   AddPlotCommand(app);
   AddRenderCommand(app);
   AddDatasetCommand(app);
+  AddPretrainAeCommand(app);
+  AddTrainEdsCommand(app);
   AddEvalEdsCommand(app);
   AddBenchCommand(app);
   try {

@@ -30,6 +30,8 @@ void AddEvalCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
+void AddPretrainAeCommand(CLI::App& app);  // EDS stage 1 (pretrain_ae.cc)
+void AddTrainEdsCommand(CLI::App& app);    // EDS stage 2 (train_eds.cc)
 void AddEvalEdsCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);

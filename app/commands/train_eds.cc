@@ -1,0 +1,140 @@
+// hmloco train-eds: stage 2 of the EDS, the recurrent heightmap reconstructor trained with BPTT
+// on sequences of a perception dataset (perception/eds/training/eds_trainer.h), on the encoders
+// of pretrain-ae (--depth-ae / --lidar-ae; frozen unless eds.finetune_encoders). A used modality
+// without an autoencoder file starts from random weights with a warning and is trained with the
+// reconstructor (frozen random encoders would be pointless). Settings: the `eds:` section of
+// configs/perception/eds_train.yaml (and `autoencoder.depth` / `.lidar` for the architecture of
+// an encoder trained from scratch). The run directory gets config.yaml, log.txt, metrics.csv
+// (epoch, train_loss, val_loss, lr, seconds, val_mae_cm, val_rmse_cm) and the best model by
+// validation loss, eds_model.h5 (EdsModel::Save: grid, modalities and normalization included).
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "app/commands/command.h"
+#include "app/config/eds_train_config_loader.h"
+#include "app/run_directory.h"
+#include "perception/dataset/dataset_reader.h"
+#include "perception/eds/eds_model.h"
+#include "perception/eds/training/eds_trainer.h"
+#include "perception/eds/training/train_clock.h"
+
+namespace hmloco::app {
+namespace {
+
+struct TrainEdsOptions {
+  ConfigOptions config;
+  std::string dataset;
+  std::string modalities = "depth,lidar";
+  int seq_len = 0;  // 0: eds.seq_len
+  std::string depth_ae, lidar_ae;
+  std::string out;
+};
+
+eds::EdsTrainInputs ParseInputs(const TrainEdsOptions& o) {
+  eds::EdsTrainInputs in;
+  std::set<std::string> names;
+  std::stringstream ss(o.modalities);
+  for (std::string name; std::getline(ss, name, ',');) {
+    if (name != "depth" && name != "lidar") {
+      throw std::runtime_error("--modalities: unknown modality '" + name +
+                               "' (expected depth,lidar | depth | lidar)");
+    }
+    names.insert(name);
+  }
+  if (names.empty()) throw std::runtime_error("--modalities: at least one of depth and lidar");
+  in.use_depth = names.count("depth") > 0;
+  in.use_lidar = names.count("lidar") > 0;
+  for (const std::string& f : {o.depth_ae, o.lidar_ae}) {
+    if (!f.empty() && !std::filesystem::exists(f)) {
+      throw std::runtime_error(f +
+                               ": no such autoencoder file (write one with hmloco pretrain-ae)");
+    }
+  }
+  if (in.use_depth) in.depth_autoencoder = o.depth_ae;
+  if (in.use_lidar) in.lidar_autoencoder = o.lidar_ae;
+  if (!in.use_depth && !o.depth_ae.empty()) spdlog::warn("--depth-ae ignored: depth is not used");
+  if (!in.use_lidar && !o.lidar_ae.empty()) spdlog::warn("--lidar-ae ignored: lidar is not used");
+  return in;
+}
+
+void RunTrainEds(const TrainEdsOptions& o) {
+  EdsTrainSettings settings = LoadEdsTrainSettings(o.config.config, o.config.overrides);
+  if (o.seq_len > 0) settings.eds.seq_len = o.seq_len;
+  if (!std::filesystem::exists(o.dataset)) {
+    throw std::runtime_error(o.dataset + ": no such dataset file (record one with hmloco dataset)");
+  }
+  const eds::EdsTrainInputs inputs = ParseInputs(o);
+  DatasetReader reader(o.dataset);
+  std::string name = "eds";
+  if (inputs.use_depth) name += "-depth";
+  if (inputs.use_lidar) name += "-lidar";
+  // The trainer (which checks the settings and files against the dataset) before the run
+  // directory, so a bad setting leaves no directory behind.
+  std::unique_ptr<eds::EdsTrainer> trainer;
+  try {
+    trainer = std::make_unique<eds::EdsTrainer>(reader, inputs, settings.eds, settings.autoencoder);
+  } catch (const ConfigError& e) {
+    RethrowWithFile(settings.doc, e);
+  }
+  RunDirectory run = RunDirectory::Create(name, settings.doc, o.out);
+  spdlog::info("train-eds: {} ({} frames, {} episodes), modalities {}, seq_len {}", o.dataset,
+               reader.info().num_frames, reader.info().num_episodes, o.modalities,
+               settings.eds.seq_len);
+  for (const std::string& w : trainer->warnings()) spdlog::warn("{}", w);
+  eds::EdsModel& model = trainer->model();
+  const eds::EdsConfig& cfg = model.config();
+  int64_t num_params = 0;
+  for (const nn::Param& p : model.Parameters()) num_params += p.value->size();
+  spdlog::info(
+      "encoders {}; {} trainable parameters; grid {} x {}; height offset {:.3f} m, "
+      "scale {:.3f} m; {} train frames, {} validation windows",
+      trainer->encoders_trainable() ? "trained" : "frozen (latents cached)", num_params,
+      cfg.grid_nx, cfg.grid_ny, cfg.height_offset, cfg.height_scale, trainer->num_train_frames(),
+      trainer->num_val_windows());
+  const eds::EdsTrainConfig& c = settings.eds;
+  spdlog::info("AdamW lr {} wd {}, batch {} sequences, {} epochs, edge_weight {}", c.optim.lr,
+               c.optim.weight_decay, c.optim.batch_size, c.optim.epochs, c.loss.edge_weight);
+  const std::string best_file = run.File("eds_model.h5");
+  eds::EpochCsv csv(run.File("metrics.csv"), true);
+  const eds::EdsTrainResult result = trainer->Train(best_file, [&](const eds::EpochStats& s) {
+    csv.Write(s);
+    spdlog::info(
+        "epoch {}/{}  train {:.3e}  val {:.3e}{}  MAE {:.2f} cm  RMSE {:.2f} cm  "
+        "lr {:.2e}  {:.1f} s  ETA {}",
+        s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", 100 * s.val_mae,
+        100 * s.val_rmse, s.lr, s.seconds, eds::FormatDuration(s.eta));
+  });
+  // The file alone must reproduce the best epoch's validation figures.
+  std::unique_ptr<eds::EdsModel> best = eds::EdsModel::Load(best_file);
+  const eds::EdsValMetrics val = trainer->Evaluate(*best);
+  spdlog::info(
+      "validation loss {:.3e} before training, best {:.3e} (epoch {}); reloaded {}: "
+      "MAE {:.2f} cm, RMSE {:.2f} cm",
+      result.initial_val_loss, result.best_val_loss, result.best_epoch, best_file, 100 * val.mae,
+      100 * val.rmse);
+}
+
+}  // namespace
+
+void AddTrainEdsCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "train-eds", "EDS stage 2: train the recurrent heightmap reconstructor on a dataset");
+  auto o = std::make_shared<TrainEdsOptions>();
+  AddConfigOptions(cmd, &o->config, DefaultEdsTrainConfigPath());
+  cmd->add_option("--dataset", o->dataset, "perception dataset (.h5, hmloco dataset)")->required();
+  cmd->add_option("--modalities", o->modalities, "depth,lidar | depth | lidar")
+      ->capture_default_str();
+  cmd->add_option("--seq-len", o->seq_len, "BPTT window in frames (default: eds.seq_len)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--depth-ae", o->depth_ae, "depth autoencoder of pretrain-ae (.h5)");
+  cmd->add_option("--lidar-ae", o->lidar_ae, "LiDAR autoencoder of pretrain-ae (.h5)");
+  cmd->add_option("--out", o->out, "run directory (default runs/eds-<modalities>-<time>)");
+  cmd->callback([o]() { RunTrainEds(*o); });
+}
+
+}  // namespace hmloco::app

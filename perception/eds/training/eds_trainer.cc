@@ -1,0 +1,287 @@
+#include "perception/eds/training/eds_trainer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "envs/env_config.h"
+#include "perception/dataset/state_features.h"
+#include "perception/eds/conv_autoencoder.h"
+#include "perception/eds/image_preprocess.h"
+#include "perception/eds/training/autoencoder_trainer.h"
+#include "perception/eds/training/edge_loss.h"
+#include "perception/eds/training/train_clock.h"
+#include "policy/nn/adam.h"
+#include "policy/nn/grad_clip.h"
+#include "policy/nn/lr_schedule.h"
+
+namespace hmloco::eds {
+namespace {
+
+// The modality of an autoencoder file, checked against the dataset's image size.
+ModalityConfig CheckedModality(const ConvAutoencoder& ae, const std::string& name,
+                               const std::string& file, const DatasetLayout& layout) {
+  const ModalityConfig& m = ae.config();
+  const int rows = name == "depth" ? layout.depth_rows : layout.range_rows;
+  const int cols = name == "depth" ? layout.depth_cols : layout.range_cols;
+  if (m.name != name) {
+    throw std::runtime_error(file + ": is a " + m.name + " autoencoder, expected " + name);
+  }
+  if (m.raw_height != rows || m.raw_width != cols) {
+    throw std::runtime_error(file + ": autoencoder input is " + std::to_string(m.raw_height) +
+                             " x " + std::to_string(m.raw_width) + ", the dataset's " + name +
+                             " images are " + std::to_string(rows) + " x " + std::to_string(cols));
+  }
+  return m;
+}
+
+}  // namespace
+
+EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
+                       const EdsTrainConfig& config, const AutoencoderTrainConfig& architecture)
+    : reader_(reader), config_(config) {
+  config_.Validate("eds");
+  if (!inputs.use_depth && !inputs.use_lidar) {
+    throw ConfigError("eds.modalities", "at least one of depth and lidar must be used");
+  }
+  // Validation windows: non-overlapping, from each episode's start.
+  for (int e : reader.Episodes(DatasetSplit::kVal)) {
+    for (int s = 0; s + config_.seq_len <= reader.EpisodeLength(e); s += config_.seq_len) {
+      val_windows_.push_back({e, s});
+    }
+  }
+  if (val_windows_.empty()) {
+    throw DatasetError(reader.path() + ": no validation episode has seq_len = " +
+                       std::to_string(config_.seq_len) + " frames");
+  }
+  SequenceSampler check(reader, DatasetSplit::kTrain, config_.seq_len, 0);  // throws if none
+  const DatasetLayout& layout = reader.info().layout;
+  EdsConfig cfg;
+  cfg.use_depth = inputs.use_depth;
+  cfg.use_lidar = inputs.use_lidar;
+  std::vector<std::unique_ptr<ConvAutoencoder>> loaded;
+  bool all_pretrained = true;
+  auto modality = [&](bool used, const std::string& name, const std::string& file,
+                      ModalityConfig* out) {
+    if (!used) return;
+    if (file.empty()) {
+      *out = AutoencoderModality(architecture, name, layout);
+      all_pretrained = false;
+      warnings_.push_back("no " + name + " autoencoder given: the " + name +
+                          " encoder starts from random weights and is trained with the "
+                          "reconstructor");
+      return;
+    }
+    loaded.push_back(LoadAutoencoder(file));
+    *out = CheckedModality(*loaded.back(), name, file, layout);
+  };
+  modality(cfg.use_depth, "depth", inputs.depth_autoencoder, &cfg.depth);
+  modality(cfg.use_lidar, "lidar", inputs.lidar_autoencoder, &cfg.lidar);
+  trainable_ = config_.finetune_encoders || !all_pretrained;
+
+  // Frozen encoders: the autoencoders' own encoders give the cached latents (the model loads
+  // the same weights below, so its Encode would give the same values).
+  std::vector<ConvEncoder*> encoders;
+  if (!trainable_) {
+    for (auto& ae : loaded) encoders.push_back(&ae->encoder());
+  }
+  ReadSplit(DatasetSplit::kTrain, encoders, &train_);
+  ReadSplit(DatasetSplit::kVal, encoders, &val_);
+
+  // Normalization from the train split.
+  cfg.state_dim = kDatasetStateDim;
+  cfg.state_mean.resize(cfg.state_dim);
+  cfg.state_std.resize(cfg.state_dim);
+  const double n = static_cast<double>(train_.frames);
+  for (int i = 0; i < cfg.state_dim; ++i) {
+    const Eigen::VectorXd row = train_.state.row(i).transpose().cast<double>();
+    const double mean = row.mean();
+    cfg.state_mean[i] = mean;
+    cfg.state_std[i] = std::max(kMinStateStd, std::sqrt((row.array() - mean).square().sum() / n));
+  }
+  const Eigen::ArrayXXd h = train_.heightmap.cast<double>().array();
+  cfg.height_offset = h.mean();
+  cfg.height_scale = std::max(1e-3, std::sqrt((h - cfg.height_offset).square().mean()));
+  cfg.grid_nx = layout.grid_nx;
+  cfg.grid_ny = layout.grid_ny;
+  cfg.fusion_dim = config_.fusion_dim;
+  cfg.gru_hidden = config_.gru_hidden;
+  cfg.gru_layers = config_.gru_layers;
+  cfg.head_hidden = config_.head_hidden;
+  cfg.head_activation = config_.head_activation;
+  model_ = std::make_unique<EdsModel>(cfg, config_.optim.seed);
+  if (cfg.use_depth && !inputs.depth_autoencoder.empty()) {
+    model_->LoadEncoderFromAutoencoder(inputs.depth_autoencoder);
+  }
+  if (cfg.use_lidar && !inputs.lidar_autoencoder.empty()) {
+    model_->LoadEncoderFromAutoencoder(inputs.lidar_autoencoder);
+  }
+  model_->set_encoders_trainable(trainable_);
+}
+
+void EdsTrainer::ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& encoders,
+                           SplitCache* out) {
+  const std::vector<int>& episodes = reader_.Episodes(split);
+  const DatasetLayout& layout = reader_.info().layout;
+  out->offset.assign(reader_.info().num_episodes, -1);
+  out->frames = 0;
+  for (int e : episodes) {
+    out->offset[e] = out->frames;
+    out->frames += reader_.EpisodeLength(e);
+  }
+  if (out->frames == 0) {
+    throw DatasetError(reader_.path() + ": the " + DatasetSplitName(split) +
+                       " split has no frames");
+  }
+  int latent_total = 0;
+  for (ConvEncoder* enc : encoders) latent_total += enc->latent_dim();
+  out->state.resize(kDatasetStateDim, out->frames);
+  out->heightmap.resize(layout.grid_size(), out->frames);
+  out->latents.resize(latent_total, encoders.empty() ? 0 : out->frames);
+  nn::Matrix raw, net;
+  for (int e : episodes) {
+    const int len = reader_.EpisodeLength(e);
+    reader_.ReadSequence(e, 0, len, &read_);
+    const int64_t col = out->offset[e];
+    out->state.middleCols(col, len) = read_.state;
+    out->heightmap.middleCols(col, len) = read_.heightmap;
+    int row = 0;
+    for (ConvEncoder* enc : encoders) {
+      RawFrames(enc->config(), read_, &raw);
+      for (int c0 = 0; c0 < len; c0 += config_.encode_chunk) {
+        const int cols = std::min(config_.encode_chunk, len - c0);
+        PreprocessImages(enc->config(), raw.middleCols(c0, cols), &net);
+        out->latents.block(row, col + c0, enc->latent_dim(), cols) = enc->Forward(net);
+      }
+      row += enc->latent_dim();
+    }
+  }
+}
+
+void EdsTrainer::Gather(EdsModel& model, const SplitCache& cache,
+                        const std::vector<SequenceWindow>& windows) {
+  const int b_count = static_cast<int>(windows.size()), t_count = config_.seq_len;
+  const Eigen::Index cols = static_cast<Eigen::Index>(b_count) * t_count;
+  const EdsConfig& cfg = model.config();
+  state_.resize(cache.state.rows(), cols);
+  target_.resize(cache.heightmap.rows(), cols);
+  if (!trainable_) latents_.resize(cache.latents.rows(), cols);
+  if (trainable_ && cfg.use_depth) depth_raw_.resize(cfg.depth.raw_dim(), cols);
+  if (trainable_ && cfg.use_lidar) lidar_raw_.resize(cfg.lidar.raw_dim(), cols);
+  for (int b = 0; b < b_count; ++b) {
+    const SequenceWindow& w = windows[b];
+    const int64_t first = cache.offset.at(w.episode) + w.start_frame;
+    if (trainable_) reader_.ReadSequence(w.episode, w.start_frame, t_count, &read_);
+    for (int t = 0; t < t_count; ++t) {
+      const Eigen::Index c = static_cast<Eigen::Index>(t) * b_count + b;
+      state_.col(c) = cache.state.col(first + t);
+      target_.col(c) = cache.heightmap.col(first + t);
+      if (!trainable_) latents_.col(c) = cache.latents.col(first + t);
+    }
+    if (!trainable_) continue;
+    auto scatter = [&](const ModalityConfig& m, nn::Matrix* dst) {
+      RawFrames(m, read_, &frame_raw_);
+      for (int t = 0; t < t_count; ++t) {
+        dst->col(static_cast<Eigen::Index>(t) * b_count + b) = frame_raw_.col(t);
+      }
+    };
+    if (cfg.use_depth) scatter(cfg.depth, &depth_raw_);
+    if (cfg.use_lidar) scatter(cfg.lidar, &lidar_raw_);
+  }
+  if (trainable_) {
+    latents_ =
+        model.Encode(cfg.use_depth ? &depth_raw_ : nullptr, cfg.use_lidar ? &lidar_raw_ : nullptr);
+  }
+}
+
+EdsValMetrics EdsTrainer::Evaluate(EdsModel& model) {
+  const EdsConfig& cfg = model.config();
+  const int b = config_.optim.batch_size;
+  EdsValMetrics m;
+  double abs_sum = 0.0;
+  std::vector<SequenceWindow> batch;
+  for (size_t i0 = 0; i0 < val_windows_.size(); i0 += b) {
+    batch.assign(val_windows_.begin() + i0,
+                 val_windows_.begin() + std::min(val_windows_.size(), i0 + b));
+    Gather(model, val_, batch);
+    const int bc = static_cast<int>(batch.size());
+    h0_.setZero(model.state_dim(), bc);
+    prev0_.setZero(cfg.num_points(), bc);
+    const nn::Matrix& pred = model.ForwardSequence(latents_, state_, config_.seq_len, h0_, prev0_);
+    const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(pred, target_, cfg.grid_nx, cfg.grid_ny,
+                                                           config_.loss.edge_weight, nullptr);
+    const double cols = static_cast<double>(pred.cols());
+    m.loss += v.total * cols;
+    m.mse += v.mse * cols;
+    abs_sum += (pred - target_).cwiseAbs().cast<double>().sum();
+    m.frames += pred.cols();
+  }
+  m.loss /= static_cast<double>(m.frames);
+  m.mse /= static_cast<double>(m.frames);
+  m.mae = abs_sum / (static_cast<double>(m.frames) * cfg.num_points());
+  m.rmse = std::sqrt(m.mse);
+  return m;
+}
+
+EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch) {
+  const OptimConfig& o = config_.optim;
+  OmpThreads threads(o.threads);
+  EdsModel& model = *model_;
+  const EdsConfig& cfg = model.config();
+  std::vector<nn::Param> params = model.Parameters();
+  nn::AdamW optimizer(params, {.lr = o.lr, .weight_decay = o.weight_decay});
+  nn::ReduceLrOnPlateau plateau(
+      o.lr, {.factor = o.plateau_factor, .patience = o.plateau_patience, .min_lr = o.min_lr});
+  SequenceSampler sampler(reader_, DatasetSplit::kTrain, config_.seq_len, o.seed);
+  const int64_t samples = config_.samples_per_epoch > 0 ? config_.samples_per_epoch : train_.frames;
+  const int64_t windows_per_epoch = std::max<int64_t>(1, samples / config_.seq_len);
+
+  EdsTrainResult result;
+  result.initial_val_loss = Evaluate(model).loss;
+  result.best_val_loss = std::numeric_limits<double>::infinity();
+  std::vector<SequenceWindow> batch;
+  TrainClock clock;
+  for (int epoch = 1; epoch <= o.epochs; ++epoch) {
+    clock.StartEpoch();
+    EpochStats stats{.epoch = epoch, .epochs = o.epochs, .lr = optimizer.learning_rate()};
+    double loss_sum = 0.0;
+    int64_t loss_cols = 0;
+    for (int64_t w0 = 0; w0 < windows_per_epoch; w0 += o.batch_size) {
+      const int bc = static_cast<int>(std::min<int64_t>(o.batch_size, windows_per_epoch - w0));
+      batch.resize(bc);
+      for (SequenceWindow& w : batch) w = sampler.Next();
+      Gather(model, train_, batch);
+      h0_.setZero(model.state_dim(), bc);
+      prev0_.setZero(cfg.num_points(), bc);
+      const nn::Matrix& pred =
+          model.ForwardSequence(latents_, state_, config_.seq_len, h0_, prev0_);
+      const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(
+          pred, target_, cfg.grid_nx, cfg.grid_ny, config_.loss.edge_weight, &grad_);
+      loss_sum += v.total * static_cast<double>(pred.cols());
+      loss_cols += pred.cols();
+      model.ZeroGrad();
+      const nn::Matrix& grad_latents = model.BackwardSequence(grad_);
+      if (trainable_) model.EncoderBackward(grad_latents);
+      if (o.grad_clip > 0) nn::ClipGradNorm(params, o.grad_clip);
+      optimizer.Step();
+    }
+    stats.train_loss = loss_sum / static_cast<double>(loss_cols);
+    const EdsValMetrics val = Evaluate(model);
+    stats.val_loss = val.loss;
+    stats.val_mae = val.mae;
+    stats.val_rmse = val.rmse;
+    if (stats.val_loss < result.best_val_loss) {
+      result.best_val_loss = stats.val_loss;
+      result.best_epoch = epoch;
+      stats.best = true;
+      model.Save(best_file);
+    }
+    optimizer.set_learning_rate(plateau.Step(stats.val_loss));
+    clock.Finish(&stats);
+    result.epochs.push_back(stats);
+    if (on_epoch) on_epoch(stats);
+  }
+  return result;
+}
+
+}  // namespace hmloco::eds

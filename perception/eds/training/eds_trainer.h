@@ -1,0 +1,100 @@
+// Stage 2 of the EDS (DESIGN.md, Perception): the recurrent reconstructor of EdsModel trained
+// with BPTT on windows of seq_len consecutive frames sampled within train episodes
+// (SequenceSampler), against the ground-truth heightmap (loss: edge_loss.h HeightmapLoss), with
+// AdamW, gradient clipping and ReduceLrOnPlateau on the validation loss; the best model (by
+// validation loss) is written with EdsModel::Save after each improving epoch.
+//
+// Every window starts from h0 = 0 and a previous prediction of 0 m, as an episode start does at
+// inference. The model's normalization is computed from the train split before training: state
+// mean / std per feature (std floored at kMinStateStd) and height offset / scale = mean / std of
+// all ground-truth cells.
+//
+// Encoders: with an autoencoder file for every used modality and finetune_encoders false they
+// are loaded and frozen; every frame of the train and validation splits is encoded once (in
+// chunks of encode_chunk) and training runs on the cached latents. Otherwise the encoders train
+// with the reconstructor (EncoderBackward), frames are read from the file per batch. A used
+// modality without an autoencoder file starts from random weights and is then trained: frozen
+// random encoders would be pointless (the constructor records a warning for the caller).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "perception/dataset/dataset_reader.h"
+#include "perception/eds/eds_model.h"
+#include "perception/eds/training/epoch_log.h"
+#include "perception/eds/training/training_config.h"
+
+namespace hmloco::eds {
+
+inline constexpr double kMinStateStd = 1e-2;
+
+struct EdsTrainInputs {
+  bool use_depth = true, use_lidar = true;
+  std::string depth_autoencoder, lidar_autoencoder;  // empty: the encoder starts from scratch
+};
+
+struct EdsTrainResult {
+  double initial_val_loss = 0;  // before the first update
+  double best_val_loss = 0;
+  int best_epoch = 0;
+  std::vector<EpochStats> epochs;
+};
+
+struct EdsValMetrics {
+  double loss = 0;  // the training objective (MSE + edge term)
+  double mse = 0;   // m^2
+  double mae = 0;   // m
+  double rmse = 0;  // m
+  int64_t frames = 0;
+};
+
+class EdsTrainer {
+ public:
+  // Builds the EdsConfig (modality architectures from the autoencoder files, else from
+  // architecture.depth / .lidar; the grid from the dataset; the normalization from the train
+  // split) and the model, and caches the data. Throws DatasetError naming the file (no window of
+  // seq_len frames in a split), std::runtime_error naming an autoencoder file that does not
+  // match the dataset, ConfigError for bad settings.
+  EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs, const EdsTrainConfig& config,
+             const AutoencoderTrainConfig& architecture);
+
+  EdsTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch);
+  // The validation windows (non-overlapping seq_len windows from each episode's start) through
+  // `model`, e.g. a model loaded from the best file.
+  EdsValMetrics Evaluate(EdsModel& model);
+
+  EdsModel& model() { return *model_; }
+  bool encoders_trainable() const { return trainable_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  int64_t num_train_frames() const { return train_.frames; }
+  int num_val_windows() const { return static_cast<int>(val_windows_.size()); }
+
+ private:
+  // One split's per-frame data, episodes concatenated in split order.
+  struct SplitCache {
+    std::vector<int64_t> offset;  // (num_episodes) first column of each episode; -1 = not here
+    int64_t frames = 0;
+    nn::Matrix state;      // (15 x frames) raw
+    nn::Matrix heightmap;  // (num_points x frames) metres
+    nn::Matrix latents;    // (latent_total x frames) frozen encoders only
+  };
+  void ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& encoders, SplitCache* out);
+  // Assembles windows (step-major: column t*B + b) into latents_/state_/target_; encodes raw
+  // frames with `model` when the encoders are not frozen.
+  void Gather(EdsModel& model, const SplitCache& cache, const std::vector<SequenceWindow>& windows);
+
+  DatasetReader& reader_;
+  EdsTrainConfig config_;
+  bool trainable_ = false;
+  std::vector<std::string> warnings_;
+  std::unique_ptr<EdsModel> model_;
+  SplitCache train_, val_;
+  std::vector<SequenceWindow> val_windows_;
+  SequenceBatch read_;
+  nn::Matrix depth_raw_, lidar_raw_, frame_raw_;  // (raw_dim x T*B) trainable encoders
+  nn::Matrix latents_, state_, target_, h0_, prev0_, grad_;
+};
+
+}  // namespace hmloco::eds
