@@ -143,10 +143,8 @@ void RunEvalEds(const EvalEdsOptions& o) {
     f << json.dump(2) << "\n";
     if (!f) throw std::runtime_error(json_file + ": cannot write");
   }
-  const std::string model_name = std::filesystem::path(o.model).filename().string();
   plot::CellErrorFigure(r.metrics.cell_mae_cm, r.metrics.cell_bias_cm, r.grid_nx, r.grid_ny,
-                        fmt::format("{} on {}: per-cell error, {} frames, MAE {:.2f} cm",
-                                    model_name, r.split, r.frames, r.metrics.mae_cm))
+                        fmt::format("per-cell error, MAE {:.2f} cm", r.metrics.mae_cm))
       .SavePng((std::filesystem::path(out) / "error_map.png").string());
   std::vector<plot::HeightmapComparisonRow> rows;
   for (const eds::EdsExampleFrame& e : r.examples) {
@@ -156,8 +154,7 @@ void RunEvalEds(const EvalEdsOptions& o) {
   }
   if (!rows.empty()) {
     plot::HeightmapComparisonFigure(rows, r.grid_nx, r.grid_ny,
-                                    fmt::format("{} on {}: frames with the most edge cells",
-                                                model_name, r.split))
+                                    fmt::format("{}: frames with the most edge cells", r.split))
         .SavePng((std::filesystem::path(out) / "examples.png").string());
   }
 
