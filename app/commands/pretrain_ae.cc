@@ -5,9 +5,12 @@
 // autoencoder by validation loss (autoencoder_<modality>.h5, the input of train-eds --depth-ae /
 // --lidar-ae) and reconstruction.png (clean | corrupted input | reconstruction | |error| for a
 // few validation frames, drawn from the best model).
+// Ctrl-C ends training after the current batch; that partial epoch is validated and logged.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -24,6 +27,15 @@
 
 namespace hmloco::app {
 namespace {
+
+// Ctrl-C: the first one ends training after the current batch (that epoch is validated and the
+// best file kept); a second one kills the process.
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnPretrainAeInterrupt(int) {
+  g_stop.store(true);
+  std::signal(SIGINT, SIG_DFL);
+}
 
 struct PretrainAeOptions {
   ConfigOptions config;
@@ -97,13 +109,28 @@ void RunPretrainAe(const PretrainAeOptions& o) {
       c.optim.epochs);
   const std::string best_file = run.File("autoencoder_" + o.modality + ".h5");
   eds::EpochCsv csv(run.File("metrics.csv"), false);
-  const eds::AutoencoderTrainResult result =
-      trainer->Train(best_file, [&](const eds::EpochStats& s) {
-        csv.Write(s);
-        spdlog::info("epoch {}/{}  train {:.5f}  val {:.5f}{}  lr {:.2e}  {:.1f} s  ETA {}",
-                     s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", s.lr,
-                     s.seconds, eds::FormatDuration(s.eta));
-      });
+  g_stop.store(false);
+  auto previous = std::signal(SIGINT, OnPretrainAeInterrupt);
+  eds::AutoencoderTrainResult result;
+  try {
+    result = trainer->Train(
+        best_file,
+        [&](const eds::EpochStats& s) {
+          csv.Write(s);
+          spdlog::info("epoch {}/{}  train {:.5f}  val {:.5f}{}  lr {:.2e}  {:.1f} s  ETA {}",
+                       s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", s.lr,
+                       s.seconds, eds::FormatDuration(s.eta));
+        },
+        &g_stop);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (result.interrupted) {
+    spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
+                 result.epochs.size(), settings.autoencoder.optim.epochs);
+  }
   spdlog::info("validation loss {:.5f} before training, best {:.5f} (epoch {}): {}",
                result.initial_val_loss, result.best_val_loss, result.best_epoch, best_file);
   if (c.preview_frames > 0) {

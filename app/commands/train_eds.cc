@@ -7,8 +7,11 @@
 // an encoder trained from scratch). The run directory gets config.yaml, log.txt, metrics.csv
 // (epoch, train_loss, val_loss, lr, seconds, val_mae_cm, val_rmse_cm) and the best model by
 // validation loss, eds_model.h5 (EdsModel::Save: grid, modalities and normalization included).
+// Ctrl-C ends training after the current batch; that partial epoch is validated and logged.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -25,6 +28,15 @@
 
 namespace hmloco::app {
 namespace {
+
+// Ctrl-C: the first one ends training after the current batch (that epoch is validated and the
+// best file kept); a second one kills the process.
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnTrainEdsInterrupt(int) {
+  g_stop.store(true);
+  std::signal(SIGINT, SIG_DFL);
+}
 
 struct TrainEdsOptions {
   ConfigOptions config;
@@ -101,14 +113,28 @@ void RunTrainEds(const TrainEdsOptions& o) {
                c.optim.weight_decay, c.optim.batch_size, c.optim.epochs, c.loss.edge_weight);
   const std::string best_file = run.File("eds_model.h5");
   eds::EpochCsv csv(run.File("metrics.csv"), true);
-  const eds::EdsTrainResult result = trainer->Train(best_file, [&](const eds::EpochStats& s) {
+  auto on_epoch = [&](const eds::EpochStats& s) {
     csv.Write(s);
     spdlog::info(
         "epoch {}/{}  train {:.3e}  val {:.3e}{}  MAE {:.2f} cm  RMSE {:.2f} cm  "
         "lr {:.2e}  {:.1f} s  ETA {}",
         s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", 100 * s.val_mae,
         100 * s.val_rmse, s.lr, s.seconds, eds::FormatDuration(s.eta));
-  });
+  };
+  g_stop.store(false);
+  auto previous = std::signal(SIGINT, OnTrainEdsInterrupt);
+  eds::EdsTrainResult result;
+  try {
+    result = trainer->Train(best_file, on_epoch, &g_stop);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (result.interrupted) {
+    spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
+                 result.epochs.size(), settings.eds.optim.epochs);
+  }
   // The file alone must reproduce the best epoch's validation figures.
   std::unique_ptr<eds::EdsModel> best = eds::EdsModel::Load(best_file);
   const eds::EdsValMetrics val = trainer->Evaluate(*best);

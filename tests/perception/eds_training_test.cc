@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -362,6 +363,29 @@ TEST_F(TinyTraining, EncodersWithoutAutoencoderTrainFromScratchWithAWarning) {
   EXPECT_EQ(pretrained, *LoadAutoencoder(depth_ae)->encoder().Parameters()[0].value);
   tuned.Train((*dir_ / "eds_tuned.h5").string(), {});
   EXPECT_NE(*tuned.model().depth_encoder()->Parameters()[0].value, pretrained);
+}
+
+TEST_F(TinyTraining, StopFlagEndsTrainingAfterTheCurrentEpochKeepingTheBestFile) {
+  DatasetReader reader(*dataset_);
+  std::atomic<bool> stop{false};
+  AutoencoderTrainer ae(reader, "lidar", TinyAutoencoderConfig(5));
+  const std::string ae_file = (*dir_ / "ae_stopped.h5").string();
+  const AutoencoderTrainResult a = ae.Train(
+      ae_file, [&](const EpochStats& s) { stop.store(s.epoch == 2); }, &stop);
+  EXPECT_TRUE(a.interrupted);
+  EXPECT_EQ(a.epochs.size(), 2u);
+  EXPECT_TRUE(fs::exists(ae_file));
+
+  stop.store(true);  // set before the first batch: one (empty) epoch, still validated and saved
+  EdsTrainer eds(reader, {true, false, Autoencoder("depth"), ""}, TinyEdsConfig(4),
+                 TinyAutoencoderConfig(1));
+  const std::string eds_file = (*dir_ / "eds_stopped.h5").string();
+  const EdsTrainResult e = eds.Train(eds_file, {}, &stop);
+  EXPECT_TRUE(e.interrupted);
+  ASSERT_EQ(e.epochs.size(), 1u);
+  EXPECT_EQ(e.epochs[0].val_loss, e.initial_val_loss);  // no update happened
+  EXPECT_NEAR(eds.Evaluate(*EdsModel::Load(eds_file)).loss, e.best_val_loss,
+              1e-6 * e.best_val_loss);
 }
 
 TEST_F(TinyTraining, MismatchedAutoencoderAndShortSplitsAreRefusedByName) {

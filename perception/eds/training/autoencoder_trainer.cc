@@ -145,7 +145,8 @@ std::vector<AutoencoderPreview> AutoencoderTrainer::Preview(ConvAutoencoder& aut
 }
 
 AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
-                                                 const EpochCallback& on_epoch) {
+                                                 const EpochCallback& on_epoch,
+                                                 const std::atomic<bool>* stop) {
   const OptimConfig& o = config_.optim;
   OmpThreads threads(o.threads);
   ConvAutoencoder& ae = *autoencoder_;
@@ -165,7 +166,12 @@ AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
     std::shuffle(order.begin(), order.end(), rng_);
     double loss_sum = 0.0;
     const Eigen::Index n = train_raw_.cols();
+    Eigen::Index seen = 0;
     for (Eigen::Index c0 = 0; c0 < n; c0 += o.batch_size) {
+      if (stop != nullptr && stop->load()) {
+        result.interrupted = true;
+        break;
+      }
       const Eigen::Index cols = std::min<Eigen::Index>(o.batch_size, n - c0);
       batch_clean_.resize(train_raw_.rows(), cols);
       for (Eigen::Index j = 0; j < cols; ++j) batch_clean_.col(j) = train_raw_.col(order[c0 + j]);
@@ -175,12 +181,13 @@ AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
       PreprocessImages(modality_, batch_noisy_, &batch_in_);
       const nn::Matrix& out = ae.Forward(batch_in_);
       loss_sum += nn::MseLoss(out, batch_target_, &grad_) * static_cast<double>(cols);
+      seen += cols;
       optimizer.ZeroGrad();
       ae.Backward(grad_);
       if (o.grad_clip > 0) nn::ClipGradNorm(params, o.grad_clip);
       optimizer.Step();
     }
-    stats.train_loss = loss_sum / static_cast<double>(n);
+    stats.train_loss = seen > 0 ? loss_sum / static_cast<double>(seen) : 0.0;
     stats.val_loss = Evaluate(ae);
     if (stats.val_loss < result.best_val_loss) {
       result.best_val_loss = stats.val_loss;
@@ -192,6 +199,10 @@ AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
     clock.Finish(&stats);
     result.epochs.push_back(stats);
     if (on_epoch) on_epoch(stats);
+    if (result.interrupted || (stop != nullptr && stop->load())) {
+      result.interrupted = true;
+      break;
+    }
   }
   return result;
 }

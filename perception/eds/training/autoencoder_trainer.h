@@ -10,6 +10,7 @@
 // autoencoder so far is written with SaveAutoencoder.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <random>
 #include <string>
@@ -37,6 +38,7 @@ struct AutoencoderTrainResult {
   double best_val_loss = 0;
   int best_epoch = 0;
   std::vector<EpochStats> epochs;
+  bool interrupted = false;  // *stop was set: the last epoch ended early (and was validated)
 };
 
 // One validation frame for a figure, at network resolution, channel 0 in metres (rows x cols).
@@ -53,8 +55,10 @@ class AutoencoderTrainer {
                      const AutoencoderTrainConfig& config);
 
   // Trains config.optim.epochs epochs, writing the best autoencoder to best_file; on_epoch (may
-  // be empty) gets each epoch's stats after validation.
-  AutoencoderTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch);
+  // be empty) gets each epoch's stats after validation. When *stop (may be null) becomes true,
+  // the current epoch ends after its batch, is validated and reported, and training ends.
+  AutoencoderTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
+                               const std::atomic<bool>* stop = nullptr);
 
   // Mean MSE of `autoencoder` over the validation frames (their fixed corruption).
   double Evaluate(ConvAutoencoder& autoencoder);

@@ -223,7 +223,8 @@ EdsValMetrics EdsTrainer::Evaluate(EdsModel& model) {
   return m;
 }
 
-EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch) {
+EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch,
+                                 const std::atomic<bool>* stop) {
   const OptimConfig& o = config_.optim;
   OmpThreads threads(o.threads);
   EdsModel& model = *model_;
@@ -247,6 +248,10 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
     double loss_sum = 0.0;
     int64_t loss_cols = 0;
     for (int64_t w0 = 0; w0 < windows_per_epoch; w0 += o.batch_size) {
+      if (stop != nullptr && stop->load()) {
+        result.interrupted = true;
+        break;
+      }
       const int bc = static_cast<int>(std::min<int64_t>(o.batch_size, windows_per_epoch - w0));
       batch.resize(bc);
       for (SequenceWindow& w : batch) w = sampler.Next();
@@ -265,7 +270,7 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
       if (o.grad_clip > 0) nn::ClipGradNorm(params, o.grad_clip);
       optimizer.Step();
     }
-    stats.train_loss = loss_sum / static_cast<double>(loss_cols);
+    stats.train_loss = loss_cols > 0 ? loss_sum / static_cast<double>(loss_cols) : 0.0;
     const EdsValMetrics val = Evaluate(model);
     stats.val_loss = val.loss;
     stats.val_mae = val.mae;
@@ -280,6 +285,10 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
     clock.Finish(&stats);
     result.epochs.push_back(stats);
     if (on_epoch) on_epoch(stats);
+    if (result.interrupted || (stop != nullptr && stop->load())) {
+      result.interrupted = true;
+      break;
+    }
   }
   return result;
 }

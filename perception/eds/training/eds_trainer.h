@@ -17,6 +17,7 @@
 // random encoders would be pointless (the constructor records a warning for the caller).
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,7 @@ struct EdsTrainResult {
   double best_val_loss = 0;
   int best_epoch = 0;
   std::vector<EpochStats> epochs;
+  bool interrupted = false;  // *stop was set: the last epoch ended early (and was validated)
 };
 
 struct EdsValMetrics {
@@ -60,7 +62,10 @@ class EdsTrainer {
   EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs, const EdsTrainConfig& config,
              const AutoencoderTrainConfig& architecture);
 
-  EdsTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch);
+  // As AutoencoderTrainer::Train: the best model by validation loss to best_file, on_epoch after
+  // each validation, *stop (may be null) ends training after the current batch's epoch.
+  EdsTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
+                       const std::atomic<bool>* stop = nullptr);
   // The validation windows (non-overlapping seq_len windows from each episode's start) through
   // `model`, e.g. a model loaded from the best file.
   EdsValMetrics Evaluate(EdsModel& model);
