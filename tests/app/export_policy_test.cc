@@ -1,0 +1,83 @@
+// export-policy keeps what eval / render need (weights, contract, config, counters) and drops the
+// optimizer state: the exported policy acts exactly like the checkpoint's and is smaller.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "rl/checkpoint.h"
+#include "rl/ppo.h"
+
+namespace hmloco::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+int Cli(std::vector<std::string> args) {
+  setenv("OMP_WAIT_POLICY", "passive", 0);  // RunCli would re-execute the process otherwise
+  args.insert(args.begin(), "hmloco");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return RunCli(static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(ExportPolicy, KeepsThePolicyAndDropsTheOptimizer) {
+  const fs::path dir = fs::temp_directory_path() / "hmloco_export_policy_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string full = (dir / "checkpoint.h5").string();
+  const std::string small = (dir / "policy.h5").string();
+
+  ActorCriticConfig config;
+  config.actor_hidden_dims = {32, 16};
+  config.critic_hidden_dims = {32, 16};
+  ActorCritic ac(7, 9, 3, config, 5);
+  rl::PpoConfig ppo_config;
+  rl::Ppo ppo(&ac, ppo_config);
+  rl::CheckpointInfo info;
+  info.iteration = 12;
+  info.total_env_steps = 3456;
+  info.rng_state = "1 2 3";
+  info.config_text = "env:\n  num_envs: 4\n";
+  info.contract.SetStrings("joint_names", {"a", "b", "c"});
+  rl::SaveCheckpoint(full, ac, &ppo, info);
+
+  ASSERT_EQ(Cli({"export-policy", "--checkpoint", full, "--out", small}), 0);
+  EXPECT_LT(fs::file_size(small), fs::file_size(full));
+
+  rl::CheckpointInfo exported;
+  std::unique_ptr<ActorCritic> policy = rl::LoadPolicy(small, &exported);
+  EXPECT_EQ(exported.iteration, 12);
+  EXPECT_EQ(exported.total_env_steps, 3456);
+  EXPECT_EQ(exported.config_text, info.config_text);
+  EXPECT_EQ(exported.contract.GetStrings("joint_names"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_TRUE(exported.rng_state.empty());
+
+  std::mt19937_64 rng(3);
+  std::normal_distribution<float> normal;
+  Eigen::MatrixXf obs(7, 5);
+  for (Eigen::Index i = 0; i < obs.size(); ++i) obs.data()[i] = normal(rng);
+  const Eigen::MatrixXf expected = ac.ActInference(obs);
+  EXPECT_EQ(policy->ActInference(obs), expected);
+  EXPECT_EQ(policy->log_std(), ac.log_std());
+
+  // Resuming needs the optimizer: loading it from the exported file names the file.
+  ActorCritic target(7, 9, 3, config, 6);
+  rl::Ppo target_ppo(&target, ppo_config);
+  try {
+    rl::LoadCheckpoint(small, &target, &target_ppo);
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(small), std::string::npos) << e.what();
+  }
+  // --out may not overwrite the checkpoint it reads.
+  EXPECT_NE(Cli({"export-policy", "--checkpoint", full, "--out", full}), 0);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hmloco::app
