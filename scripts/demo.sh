@@ -2,7 +2,7 @@
 # Sets up (packages + build), then the main job on its default config: train a blind walking
 # policy on flat ground (configs/train/flat.yaml, ~10 minutes on 2 cores), evaluate it, render a
 # video and plot the training curves. Extra arguments go to `hmloco train` (e.g.
-# --set ppo.max_iterations=3000 for the full recipe).
+# --set ppo.max_iterations=1800 for the full recipe: walking, ~40 minutes here).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh

@@ -1,4 +1,7 @@
-# resolved configuration (configs/train/flat.yaml with defaults and --set)
+# The config flat_walk.h5 was trained with (also stored inside the .h5): configs/train/flat.yaml
+# resolved, with env.threads 1 then 2 (resumed at iteration 526), ppo.max_iterations raised and
+# stopped by Ctrl-C at iteration 1807; runner.name flat-lv-narrow. docs/benchmarks.md has the run.
+# resolved configuration (runs/flat-lv-narrow/config.yaml with defaults and --set)
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
@@ -34,7 +37,7 @@ robot:
 env:
   num_envs: 256
   seed: 0
-  threads: 0
+  threads: 2
   episode_length_s: 20.0
 sim:
   dt: 0.005
@@ -63,44 +66,72 @@ heightmap:
   clip: 1.0
   base_offset: 0.78
 commands:
-  vx_min: -1.0
+  vx_min: 0.0
   vx_max: 1.0
-  vy_min: -0.5
-  vy_max: 0.5
+  vy_min: -0.3
+  vy_max: 0.3
   wz_min: -1.0
   wz_max: 1.0
   resample_s: 10.0
   standing_share: 0.02
   heading_mode: false
+  gait_period_s: 0.8
 rewards:
-  track_lin_vel_xy_exp: {weight: 1.0, std: 0.5}
-  track_ang_vel_z_exp: {weight: 1.0, std: 0.5}
+  track_lin_vel_xy_exp:
+    weight: 1.0
+    std: 0.5
+  track_ang_vel_z_exp:
+    weight: 1.0
+    std: 0.5
   lin_vel_z_l2: -0.2
   ang_vel_xy_l2: -0.05
   flat_orientation_l2: -1.0
-  dof_torques_l2: {weight: -2.0e-6, joints: "hip,knee"}
-  dof_acc_l2: {weight: -1.0e-7, joints: "hip,knee"}
+  dof_torques_l2:
+    weight: -2.0e-6
+    joints: hip,knee
+  dof_acc_l2:
+    weight: -1.0e-7
+    joints: hip,knee
   action_rate_l2: -0.005
-  dof_pos_limits: {weight: -1.0, joints: ankle}
+  dof_pos_limits:
+    weight: -1.0
+    joints: ankle
   termination: -200.0
-  feet_air_time: {weight: 0.75, threshold: 0.4}
-  feet_air_time_symmetry: {weight: -1.0, clip: 0.5}
+  feet_air_time:
+    weight: 0.75
+    threshold: 0.4
+  feet_air_time_symmetry:
+    weight: -1.0
+    clip: 0.5
   feet_slide: -0.1
-  joint_deviation_hip: {term: joint_deviation, weight: -0.1, joints: "hip_yaw,hip_roll"}
-  joint_deviation_arms: {term: joint_deviation, weight: -0.1, joints: "shoulder,elbow,wrist"}
-  joint_deviation_torso: {term: joint_deviation, weight: -0.1, joints: waist}
+  joint_deviation_hip:
+    term: joint_deviation
+    weight: -0.1
+    joints: hip_yaw,hip_roll
+  joint_deviation_arms:
+    term: joint_deviation
+    weight: -0.1
+    joints: shoulder,elbow,wrist
+  joint_deviation_torso:
+    term: joint_deviation
+    weight: -0.1
+    joints: waist
+  feet_gait:
+    weight: 0.2
+    stance_share: 0.55
 observations:
   policy:
     history: 1
     noise: true
     terms:
+      - {name: base_lin_vel, noise: 0.1}
       - {name: base_ang_vel, scale: 0.25, noise: 0.2}
       - {name: projected_gravity, noise: 0.05}
       - {name: velocity_commands}
+      - {name: gait_phase}
       - {name: joint_pos_rel, noise: 0.01}
       - {name: joint_vel, scale: 0.05, noise: 1.5}
       - {name: last_action}
-      - {name: heightmap, noise: 0.0}
   critic:
     history: 1
     noise: false
@@ -109,6 +140,7 @@ observations:
       - {name: base_ang_vel, scale: 0.25}
       - {name: projected_gravity}
       - {name: velocity_commands}
+      - {name: gait_phase}
       - {name: joint_pos_rel}
       - {name: joint_vel, scale: 0.05}
       - {name: last_action}
@@ -120,7 +152,7 @@ policy:
   actor_hidden_dims: [256, 128, 128]
   critic_hidden_dims: [256, 128, 128]
   activation: elu
-  init_noise_std: 1.0
+  init_noise_std: 0.5
   actor_obs_normalization: false
   critic_obs_normalization: false
 ppo:
@@ -130,11 +162,11 @@ ppo:
   learning_rate: 1.0e-3
   schedule: adaptive
   desired_kl: 0.01
-  entropy_coef: 0.008
+  entropy_coef: 0.003
   gamma: 0.99
   lam: 0.95
-  max_iterations: 2500
+  max_iterations: 20000
 runner:
-  name: flat
+  name: flat-lv-narrow
   save_interval: 50
   seed: 1

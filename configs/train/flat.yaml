@@ -1,5 +1,5 @@
 # Blind policy on flat ground (a plane), sized to show clear learning within ~10 minutes on a
-# 2-core machine. The full recipe is one option away: --set ppo.max_iterations=2500
+# 2-core machine. The full recipe is one option away: --set ppo.max_iterations=1800
 # (docs/benchmarks.md has the run and what made the difference).
 defaults: [../env/default.yaml]
 
