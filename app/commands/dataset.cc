@@ -8,8 +8,6 @@
 // readers refuse.
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -17,6 +15,7 @@
 
 #include "app/commands/command.h"
 #include "app/env_factory.h"
+#include "app/interrupt.h"
 #include "app/plot/image_grid.h"
 #include "app/run_directory.h"
 #include "envs/scene.h"
@@ -28,13 +27,6 @@
 
 namespace hmloco::app {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnInterrupt(int) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process
-}
 
 // A policy stepping the VecEnv; a sequence breaks where its env's episode ended.
 class PolicyDriver : public MotionDriver {
@@ -203,22 +195,20 @@ void RunDataset(const DatasetOptions& o) {
                        {config.dataset.compression, config.dataset.chunk_frames});
   ProgressBar bar;
   RecordProgress last;
-  g_stop.store(false);
-  auto previous = std::signal(SIGINT, OnInterrupt);
   RecordResult result;
   try {
+    // Ctrl-C ends recording after the current frame; the episodes so far are kept.
+    InterruptScope interrupt;
     result = RecordDataset(
         *driver, config.sensors, config.env.heightmap, config.dataset, config.env.threads, &writer,
         [&](const RecordProgress& p) {
           last = p;
           bar.Update(p);
         },
-        &g_stop);
+        &interrupt.flag());
   } catch (const ConfigError& e) {
-    std::signal(SIGINT, previous);
     RethrowWithFile(config.doc, e);
   }
-  std::signal(SIGINT, previous);
   bar.Update(last, true);
   writer.Finish(config.dataset.train_share, config.dataset.val_share, config.dataset.split_seed,
                 result.interrupted);

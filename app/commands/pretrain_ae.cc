@@ -9,14 +9,13 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include "app/commands/command.h"
+#include "app/interrupt.h"
 #include "app/config/eds_train_config_loader.h"
 #include "app/plot/image_grid.h"
 #include "app/run_directory.h"
@@ -27,15 +26,6 @@
 
 namespace hmloco::app {
 namespace {
-
-// Ctrl-C: the first one ends training after the current batch (that epoch is validated and the
-// best file kept); a second one kills the process.
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnPretrainAeInterrupt(int) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
 
 struct PretrainAeOptions {
   ConfigOptions config;
@@ -109,24 +99,17 @@ void RunPretrainAe(const PretrainAeOptions& o) {
       c.optim.epochs);
   const std::string best_file = run.File("autoencoder_" + o.modality + ".h5");
   eds::EpochCsv csv(run.File("metrics.csv"), false);
-  g_stop.store(false);
-  auto previous = std::signal(SIGINT, OnPretrainAeInterrupt);
-  eds::AutoencoderTrainResult result;
-  try {
-    result = trainer->Train(
-        best_file,
-        [&](const eds::EpochStats& s) {
-          csv.Write(s);
-          spdlog::info("epoch {}/{}  train {:.5f}  val {:.5f}{}  lr {:.2e}  {:.1f} s  ETA {}",
-                       s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", s.lr,
-                       s.seconds, eds::FormatDuration(s.eta));
-        },
-        &g_stop);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
-  }
-  std::signal(SIGINT, previous);
+  // Ctrl-C ends training after the current batch; that epoch is validated, the best file kept.
+  InterruptScope interrupt;
+  const eds::AutoencoderTrainResult result = trainer->Train(
+      best_file,
+      [&](const eds::EpochStats& s) {
+        csv.Write(s);
+        spdlog::info("epoch {}/{}  train {:.5f}  val {:.5f}{}  lr {:.2e}  {:.1f} s  ETA {}",
+                     s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", s.lr,
+                     s.seconds, eds::FormatDuration(s.eta));
+      },
+      &interrupt.flag());
   if (result.interrupted) {
     spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
                  result.epochs.size(), settings.autoencoder.optim.epochs);

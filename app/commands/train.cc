@@ -4,11 +4,11 @@
 // learning rate, optimizer state and budget. Ctrl-C saves a checkpoint and exits cleanly.
 #include <spdlog/spdlog.h>
 
-#include <csignal>
 #include <filesystem>
 
 #include "app/commands/command.h"
 #include "app/env_factory.h"
+#include "app/interrupt.h"
 #include "app/metrics_log.h"
 #include "app/policy_contract.h"
 #include "app/run_directory.h"
@@ -26,12 +26,6 @@ struct TrainOptions {
   std::string run_dir;
   std::string resume;
 };
-
-rl::OnPolicyRunner* g_runner = nullptr;  // for the SIGINT handler
-
-void OnInterrupt(int) {
-  if (g_runner) g_runner->RequestStop();  // async-signal-safe (atomic store)
-}
 
 std::string FormatDuration(double seconds) {
   const int s = static_cast<int>(seconds);
@@ -96,8 +90,8 @@ void RunTrain(const TrainOptions& o) {
     return -1;
   }();
 
-  g_runner = &runner;
-  auto previous = std::signal(SIGINT, OnInterrupt);
+  // Ctrl-C ends the run after the current iteration and saves the checkpoint.
+  InterruptScope interrupt;
   runner.Learn([&](const rl::IterationLog& log) {
     metrics.Write(log);
     const double lin_err =
@@ -113,11 +107,9 @@ void RunTrain(const TrainOptions& o) {
       fs::copy_file(latest, run.File("model_" + std::to_string(log.iteration) + ".h5"),
                     fs::copy_options::overwrite_existing);
     }
-    return true;
+    return !interrupt.requested();
   });
-  std::signal(SIGINT, previous);
-  g_runner = nullptr;
-  save(runner.stop_requested() ? "interrupted" : "final");
+  save(interrupt.requested() ? "interrupted" : "final");
   spdlog::info("run directory: {} (metrics.csv, log.txt, config.yaml, checkpoint.h5)", run.path());
 }
 

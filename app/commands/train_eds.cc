@@ -10,8 +10,6 @@
 // Ctrl-C ends training after the current batch; that partial epoch is validated and logged.
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -19,6 +17,7 @@
 #include <string>
 
 #include "app/commands/command.h"
+#include "app/interrupt.h"
 #include "app/config/eds_train_config_loader.h"
 #include "app/run_directory.h"
 #include "perception/dataset/dataset_reader.h"
@@ -28,15 +27,6 @@
 
 namespace hmloco::app {
 namespace {
-
-// Ctrl-C: the first one ends training after the current batch (that epoch is validated and the
-// best file kept); a second one kills the process.
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnTrainEdsInterrupt(int) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
 
 struct TrainEdsOptions {
   ConfigOptions config;
@@ -121,16 +111,9 @@ void RunTrainEds(const TrainEdsOptions& o) {
         s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", 100 * s.val_mae,
         100 * s.val_rmse, s.lr, s.seconds, eds::FormatDuration(s.eta));
   };
-  g_stop.store(false);
-  auto previous = std::signal(SIGINT, OnTrainEdsInterrupt);
-  eds::EdsTrainResult result;
-  try {
-    result = trainer->Train(best_file, on_epoch, &g_stop);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
-  }
-  std::signal(SIGINT, previous);
+  // Ctrl-C ends training after the current batch; that epoch is validated, the best file kept.
+  InterruptScope interrupt;
+  const eds::EdsTrainResult result = trainer->Train(best_file, on_epoch, &interrupt.flag());
   if (result.interrupted) {
     spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
                  result.epochs.size(), settings.eds.optim.epochs);
