@@ -11,13 +11,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "app/cli.h"
 #include "app/config/eds_train_config_loader.h"
 #include "perception/dataset/dataset_writer.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/eds_model.h"
+#include "tests/app/run_cli.h"
 
 namespace hmloco::app {
 namespace {
@@ -88,13 +89,7 @@ void WriteTinyDataset(const std::string& path) {
   writer.Finish(0.75, 0.125, 1);
 }
 
-int Cli(std::vector<std::string> args) {
-  setenv("OMP_WAIT_POLICY", "passive", 0);  // RunCli would re-execute the process otherwise
-  args.insert(args.begin(), "hmloco");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  return RunCli(static_cast<int>(argv.size()), argv.data());
-}
+int Cli(std::vector<std::string> args) { return RunHmloco(std::move(args)); }
 
 std::vector<std::string> Lines(const fs::path& file) {
   std::ifstream in(file);

@@ -6,24 +6,19 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "app/cli.h"
 #include "rl/checkpoint.h"
 #include "rl/ppo.h"
+#include "tests/app/run_cli.h"
 
 namespace hmloco::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-int Cli(std::vector<std::string> args) {
-  setenv("OMP_WAIT_POLICY", "passive", 0);  // RunCli would re-execute the process otherwise
-  args.insert(args.begin(), "hmloco");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  return RunCli(static_cast<int>(argv.size()), argv.data());
-}
+int Cli(std::vector<std::string> args) { return RunHmloco(std::move(args)); }
 
 TEST(ExportPolicy, KeepsThePolicyAndDropsTheOptimizer) {
   const fs::path dir = fs::temp_directory_path() / "hmloco_export_policy_test";
