@@ -44,6 +44,11 @@ void RunEval(const EvalOptions& o) {
   std::vector<char> finished(n, 0);
   std::vector<double> ret(n, 0.0), length_s(n, 0.0), lin_err(n, 0.0), ang_err(n, 0.0);
   std::vector<int> fell(n, 0), level(n, 0);
+  // The policy's heightmap against the ground truth, cell by cell, on every live step: what a
+  // noisy or EDS source costs in the closed loop (0 for the ground-truth source).
+  const bool has_heightmap = env->spec().heightmap_enabled;
+  double heightmap_abs_sum = 0.0, heightmap_sum = 0.0;
+  int64_t heightmap_cells = 0;
   int remaining = n;
   for (int step = 0; remaining > 0 && step <= env->max_episode_steps() + 1; ++step) {
     // Errors of the step about to be taken are measured on the state it produces; the terminal
@@ -59,6 +64,12 @@ void RunEval(const EvalOptions& o) {
         fell[i] = env->time_outs()[i] > 0 ? 0 : 1;
         level[i] = env->curriculum().level(i);
         continue;
+      }
+      if (has_heightmap) {
+        const auto diff = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
+        heightmap_abs_sum += diff.cwiseAbs().sum();
+        heightmap_sum += diff.sum();
+        heightmap_cells += diff.size();
       }
       const RobotState& s = env->state(i);
       lin_err[i] += env->step_dt() * std::hypot(s.command.vx - s.base_lin_vel_b.x(),
@@ -90,6 +101,10 @@ void RunEval(const EvalOptions& o) {
       {"terrain", config.env.terrain.mode},
       {"heightmap_source", env->spec().heightmap_source},
   };
+  if (has_heightmap && heightmap_cells > 0) {
+    result["heightmap_mae_cm"] = 100.0 * heightmap_abs_sum / heightmap_cells;
+    result["heightmap_bias_cm"] = 100.0 * heightmap_sum / heightmap_cells;
+  }
   std::ofstream(run.File("eval.json")) << result.dump(2) << "\n";
   if (o.json) {
     std::cout << result.dump(2) << std::endl;

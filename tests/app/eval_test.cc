@@ -1,0 +1,72 @@
+// hmloco eval end to end on a freshly trained tiny heightmap policy: the JSON has the documented
+// keys, and the closed-loop heightmap error it reports matches the noise put into the heightmap
+// (per-cell Gaussian noise of std s has a mean absolute value of s * sqrt(2 / pi)).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/app/run_cli.h"
+
+namespace hmloco::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTiny = {
+    "--set", "env.num_envs=4",        "--set", "env.threads=1",
+    "--set", "terrain.num_levels=2",  "--set", "terrain.types=[flat,rough]",
+    "--set", "ppo.max_iterations=1",  "--set", "ppo.num_steps_per_env=8",
+    "--set", "ppo.num_mini_batches=1"};
+
+nlohmann::json EvalJson(const std::string& checkpoint, std::vector<std::string> extra) {
+  std::vector<std::string> args = {"eval", "--checkpoint", checkpoint, "--episodes", "4", "--json",
+                                   "--set", "env.episode_length_s=1.0", "--set", "env.threads=1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::ostringstream out;
+  std::streambuf* old = std::cout.rdbuf(out.rdbuf());
+  const int rc = RunHmloco(args);
+  std::cout.rdbuf(old);
+  EXPECT_EQ(rc, 0);
+  const std::string text = out.str();
+  return nlohmann::json::parse(text.substr(text.find('{')));
+}
+
+TEST(Eval, ReportsTheClosedLoopHeightmapError) {
+  const fs::path dir = fs::temp_directory_path() / "hmloco_eval_test";
+  fs::remove_all(dir);
+  std::vector<std::string> train = {"train", "--config",
+                                    std::string(HMLOCO_SOURCE_DIR) + "/configs/train/rough.yaml",
+                                    "--run-dir", dir.string()};
+  train.insert(train.end(), kTiny.begin(), kTiny.end());
+  ASSERT_EQ(RunHmloco(train), 0);
+  const std::string checkpoint = (dir / "checkpoint.h5").string();
+
+  const nlohmann::json exact = EvalJson(checkpoint, {});
+  for (const char* key : {"episodes", "fall_rate", "lin_vel_error", "ang_vel_error",
+                          "mean_episode_length_s", "heightmap_mae_cm", "heightmap_source"}) {
+    EXPECT_TRUE(exact.contains(key)) << key;
+  }
+  EXPECT_EQ(exact["episodes"], 4);
+  EXPECT_EQ(exact["heightmap_source"], "ground_truth");
+  EXPECT_EQ(exact["heightmap_mae_cm"].get<double>(), 0.0);
+
+  const double std_m = 0.02;
+  const nlohmann::json noisy =
+      EvalJson(checkpoint, {"--set", "heightmap.source=noisy", "--set",
+                            "heightmap.noise.std=" + std::to_string(std_m)});
+  EXPECT_EQ(noisy["heightmap_source"], "noisy");
+  const double expected_cm = 100.0 * std_m * std::sqrt(2.0 / M_PI);  // 1.596 cm
+  // ~4 envs x ~50 steps x 165 cells: the sample mean is within a few per cent.
+  EXPECT_NEAR(noisy["heightmap_mae_cm"].get<double>(), expected_cm, 0.05 * expected_cm);
+  EXPECT_NEAR(noisy["heightmap_bias_cm"].get<double>(), 0.0, 0.05);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hmloco::app
