@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/config/yaml_document.h"
+#include "envs/env_config.h"  // ConfigError
 
 namespace hmloco::app {
 
@@ -61,5 +62,20 @@ class ConfigReader {
   std::string path_;
   std::set<std::string> read_;
 };
+
+// Runs a struct's own validator; its ConfigError (path "<section>.<key>...") becomes r's
+// ConfigFileError naming the file and the key that set the value.
+template <typename F>
+void Validated(const ConfigReader& r, F validate) {
+  try {
+    validate();
+  } catch (const ConfigError& e) {
+    const std::string prefix = r.path() + ".";
+    std::string message = e.what();
+    if (message.rfind(e.path() + ": ", 0) == 0) message = message.substr(e.path().size() + 2);
+    if (e.path().rfind(prefix, 0) == 0) r.Fail(e.path().substr(prefix.size()), message);
+    r.Fail("", e.what());
+  }
+}
 
 }  // namespace hmloco::app

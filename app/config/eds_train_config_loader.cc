@@ -6,21 +6,6 @@
 namespace hmloco::app {
 namespace {
 
-// A validator's ConfigError (path "<section>.<key>...") becomes the reader's ConfigFileError
-// naming the file that set the value.
-template <typename F>
-void Validated(const ConfigReader& r, F validate) {
-  try {
-    validate();
-  } catch (const ConfigError& e) {
-    const std::string prefix = r.path() + ".";
-    std::string message = e.what();
-    if (message.rfind(e.path() + ": ", 0) == 0) message = message.substr(e.path().size() + 2);
-    if (e.path().rfind(prefix, 0) == 0) r.Fail(e.path().substr(prefix.size()), message);
-    r.Fail("", e.what());
-  }
-}
-
 void ReadOptim(ConfigReader& r, eds::OptimConfig* c) {
   r.Get("epochs", &c->epochs, 1, 1000000);
   r.Get("batch_size", &c->batch_size, 1, 1000000);

@@ -118,21 +118,6 @@ void ReadWalk(ConfigReader r, ScriptedWalkConfig* c) {
   r.Finish();
 }
 
-// Runs a validator; its ConfigError (path "<section>.<key>...") becomes the reader's
-// ConfigFileError naming the file that set the value.
-template <typename F>
-void Validated(const ConfigReader& r, F validate) {
-  try {
-    validate();
-  } catch (const ConfigError& e) {
-    const std::string prefix = r.path() + ".";
-    std::string message = e.what();
-    if (message.rfind(e.path() + ": ", 0) == 0) message = message.substr(e.path().size() + 2);
-    if (e.path().rfind(prefix, 0) == 0) r.Fail(e.path().substr(prefix.size()), message);
-    r.Fail("", e.what());
-  }
-}
-
 }  // namespace
 
 void ReadSensorsConfig(ConfigReader s, SensorsConfig* config) {
