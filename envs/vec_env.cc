@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iterator>
 
 namespace hmloco {
 namespace {
@@ -36,8 +37,10 @@ bool GroupUses(const ObservationGroupConfig& group, const std::string& term) {
   return false;
 }
 
-constexpr const char* kEndNames[] = {"end/time_out", "end/illegal_contact", "end/base_height",
-                                     "end/tilt", "end/unstable"};
+// Indexed by EpisodeEnd - 1.
+constexpr const char* kEndNames[] = {"end/time_out", "end/off_terrain", "end/illegal_contact",
+                                     "end/base_height", "end/tilt",        "end/unstable"};
+static_assert(std::size(kEndNames) == static_cast<size_t>(EpisodeEnd::kUnstable));
 
 }  // namespace
 
@@ -164,6 +167,21 @@ long VecEnv::unstable_count() const {
   return total;
 }
 
+std::vector<std::string> VecEnv::gauge_names() const {
+  std::vector<std::string> names;
+  if (terrain_->is_plane()) return names;
+  for (int c = 0; c < terrain_->num_types(); ++c) {
+    names.push_back(std::string("level/") + TerrainTypeName(terrain_->type_of_column(c)));
+  }
+  return names;
+}
+
+void VecEnv::ReadGauges(std::vector<double>* values) const {
+  values->clear();
+  if (terrain_->is_plane()) return;
+  for (int c = 0; c < terrain_->num_types(); ++c) values->push_back(curriculum_->MeanLevel(c));
+}
+
 void VecEnv::ResetEnv(int env) {
   Slot& slot = slots_[env];
   mjData* d = data_[env];
@@ -223,6 +241,10 @@ EpisodeEnd VecEnv::CheckTermination(int env, bool unstable) const {
   if (s.base_height < config_.terminations.min_base_height) return EpisodeEnd::kBaseHeight;
   if (-s.projected_gravity_b.z() < cos_max_tilt_) return EpisodeEnd::kTilt;
   if (s.episode_step >= spec_.max_episode_steps) return EpisodeEnd::kTimeOut;
+  int level = 0, column = 0;
+  if (!terrain_->TileAt(s.base_pos_w.x(), s.base_pos_w.y(), &level, &column)) {
+    return EpisodeEnd::kOffTerrain;
+  }
   return EpisodeEnd::kNone;
 }
 
@@ -250,7 +272,7 @@ void VecEnv::StepEnv(int env, const float* action) {
   ++s.episode_step;
   s.gait_phase = std::fmod(s.episode_step * spec_.step_dt / config_.commands.gait_period_s, 1.0);
   const EpisodeEnd end = CheckTermination(env, unstable);
-  s.terminated = end != EpisodeEnd::kNone && end != EpisodeEnd::kTimeOut;
+  s.terminated = end != EpisodeEnd::kNone && !IsTruncation(end);
   const auto t2 = Clock::now();
 
   // An unstable step's state is meaningless (MuJoCo may have reset it): it earns nothing.
@@ -263,7 +285,7 @@ void VecEnv::StepEnv(int env, const float* action) {
   const auto t3 = Clock::now();
 
   dones_[env] = end != EpisodeEnd::kNone ? 1.0f : 0.0f;
-  time_outs_[env] = end == EpisodeEnd::kTimeOut ? 1.0f : 0.0f;
+  time_outs_[env] = IsTruncation(end) ? 1.0f : 0.0f;
   slot.ended = end;
   if (end != EpisodeEnd::kNone) {
     slot.unstable += unstable ? 1 : 0;
@@ -297,7 +319,7 @@ void VecEnv::ReduceEpisodeStats() {
     if (slot.ended == EpisodeEnd::kNone) continue;
     EpisodeStats& e = episode_stats_;
     ++e.episodes;
-    e.terminations += slot.ended != EpisodeEnd::kTimeOut;
+    e.terminations += !IsTruncation(slot.ended);
     e.return_sum += slot.ended_return;
     e.length_s_sum += slot.ended_length_s;
     for (int t = 0; t < num_terms; ++t) e.sums[t] += slot.ended_term_sums[t];

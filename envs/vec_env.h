@@ -24,8 +24,22 @@
 
 namespace hmloco {
 
-// Why an episode ended.
-enum class EpisodeEnd { kNone, kTimeOut, kIllegalContact, kBaseHeight, kTilt, kUnstable };
+// Why an episode ended. kTimeOut and kOffTerrain are truncations (the value is bootstrapped, not
+// a fall): kOffTerrain ends an episode whose base left the tile grid for the flat border, so a
+// robot that walks off the map (a map one terrain type wide, say) is not counted as falling off
+// its edge (Isaac Lab's terrain_out_of_bounds, also a time-out).
+enum class EpisodeEnd {
+  kNone,
+  kTimeOut,
+  kOffTerrain,
+  kIllegalContact,
+  kBaseHeight,
+  kTilt,
+  kUnstable
+};
+inline bool IsTruncation(EpisodeEnd end) {
+  return end == EpisodeEnd::kTimeOut || end == EpisodeEnd::kOffTerrain;
+}
 
 // Wall-clock seconds spent in each part of Step, summed over calls (worker time, summed over
 // threads, for the parts inside the per-env loop).
@@ -72,6 +86,9 @@ class VecEnv : public VecEnvInterface {
   const Eigen::VectorXf& time_outs() const override { return time_outs_; }
   EpisodeStats& episode_stats() override { return episode_stats_; }
   double mean_terrain_level() const override { return curriculum_->MeanLevel(); }
+  // "level/<type>": mean curriculum level of the envs on each terrain type (curriculum maps).
+  std::vector<std::string> gauge_names() const override;
+  void ReadGauges(std::vector<double>* values) const override;
 
   // The benchmark's baseline: the same envs stepping `decimation` substeps with PD torques for
   // `actions`, and nothing else (no state, rewards, resets or observations).

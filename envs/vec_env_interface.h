@@ -50,6 +50,10 @@ class VecEnvInterface {
   virtual EpisodeStats& episode_stats() = 0;
   // Mean terrain level over envs (0 when there is no curriculum).
   virtual double mean_terrain_level() const { return 0.0; }
+  // Named values read once per iteration for the metrics (e.g. "level/stairs_up"); the names are
+  // fixed for the env's lifetime and ReadGauges fills one value per name.
+  virtual std::vector<std::string> gauge_names() const { return {}; }
+  virtual void ReadGauges(std::vector<double>* values) const { values->clear(); }
 };
 
 }  // namespace hmloco

@@ -40,4 +40,15 @@ double TerrainCurriculum::MeanLevel() const {
   return sum / levels_.size();
 }
 
+double TerrainCurriculum::MeanLevel(int column) const {
+  double sum = 0.0;
+  int count = 0;
+  for (size_t i = 0; i < levels_.size(); ++i) {
+    if (columns_[i] != column) continue;
+    sum += levels_[i];
+    ++count;
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
 }  // namespace hmloco

@@ -21,6 +21,8 @@ class TerrainCurriculum {
   // Updates env's level from the distance walked and the commanded speed of its last episode.
   void Update(int env, double distance, double command_speed, double episode_length_s, Rng* rng);
   double MeanLevel() const;
+  // Mean level of the envs on terrain column `column` (0 when none is).
+  double MeanLevel(int column) const;
 
  private:
   const TerrainMap& terrain_;
