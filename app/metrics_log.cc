@@ -21,9 +21,11 @@ std::string Join(const std::vector<std::string>& columns) {
 
 }  // namespace
 
-MetricsLog::MetricsLog(const std::string& path, const std::vector<std::string>& episode_names) {
+MetricsLog::MetricsLog(const std::string& path, const std::vector<std::string>& episode_names,
+                       const std::vector<std::string>& gauge_names) {
   columns_.assign(std::begin(kFixedColumns), std::end(kFixedColumns));
   columns_.insert(columns_.end(), episode_names.begin(), episode_names.end());
+  columns_.insert(columns_.end(), gauge_names.begin(), gauge_names.end());
   const std::string header = Join(columns_);
   bool append = false;
   if (std::filesystem::exists(path)) {
@@ -55,6 +57,7 @@ void MetricsLog::Write(const rl::IterationLog& log) {
                p.grad_norm, p.learning_rate, p.action_std, log.collection_s, log.update_s,
                log.elapsed_s);
   for (double v : log.episode_means) std::fprintf(file_, ",%.6g", v);
+  for (double v : log.gauge_values) std::fprintf(file_, ",%.4g", v);
   std::fprintf(file_, "\n");
   std::fflush(file_);
 }

@@ -14,7 +14,9 @@ class MetricsLog {
  public:
   // Appends to an existing file when its header equals this run's (a resume); otherwise writes
   // a new file (an existing one with another header is kept as metrics.csv.old).
-  MetricsLog(const std::string& path, const std::vector<std::string>& episode_names);
+  // Columns: the fixed ones, then the episode names, then the env's gauge names.
+  MetricsLog(const std::string& path, const std::vector<std::string>& episode_names,
+             const std::vector<std::string>& gauge_names = {});
   ~MetricsLog();
   MetricsLog(const MetricsLog&) = delete;
   MetricsLog& operator=(const MetricsLog&) = delete;

@@ -59,6 +59,8 @@ void OnPolicyRunner::FillEpisodeStats(IterationLog* log) {
   EpisodeStats& stats = env_->episode_stats();
   log->episodes = stats.episodes;
   log->terrain_level = env_->mean_terrain_level();
+  log->gauge_names = env_->gauge_names();
+  env_->ReadGauges(&log->gauge_values);
   if (stats.episodes > 0) {
     const double n = stats.episodes;
     log->mean_reward = stats.return_sum / n;

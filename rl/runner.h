@@ -38,6 +38,8 @@ struct IterationLog {
   double terrain_level = 0.0;
   std::vector<std::string> episode_names;  // EpisodeStats names ("reward/...", "error/...")
   std::vector<double> episode_means;       // per ended episode, same order
+  std::vector<std::string> gauge_names;    // the env's gauges ("level/<type>"), read at the end
+  std::vector<double> gauge_values;        // of the iteration, same order
   PpoStats ppo;
 };
 

@@ -102,6 +102,14 @@ std::vector<Panel> TrainingPanels(const MetricsTable& table) {
     }
     panels.push_back(MakePanel(table, axis, title, spec.y_label, curves, spec.smooth));
   }
+  // The curriculum per terrain type: one curve per level/<type> column, with the mean.
+  std::vector<std::pair<std::string, std::string>> levels;
+  for (const std::string& name : table.NamesWithPrefix("level/"))
+    levels.emplace_back(name, name.substr(6));
+  if (!levels.empty()) {
+    if (table.Has("terrain_level")) levels.emplace_back("terrain_level", "mean");
+    panels.push_back(MakePanel(table, axis, "terrain level per type", "level", levels, false));
+  }
   // Why episodes end: one curve per end/<reason> column.
   std::vector<std::pair<std::string, std::string>> ends;
   for (const std::string& name : table.NamesWithPrefix("end/"))
