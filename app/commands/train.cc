@@ -1,7 +1,9 @@
 // hmloco train: PPO on the configured env, with a run directory holding the resolved config,
 // log.txt, metrics.csv and checkpoints (checkpoint.h5 = latest, model_<iteration>.h5 every
 // runner.save_interval iterations). --resume DIR continues a run: same iteration counter,
-// learning rate, optimizer state and budget. Ctrl-C saves a checkpoint and exits cleanly.
+// learning rate, optimizer state and budget. --init-from FILE starts a new run from another
+// policy's weights, mapped through the two observation contracts (rl/warm_start.h), with a fresh
+// optimizer and counters. Ctrl-C saves a checkpoint and exits cleanly.
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "app/version.h"
 #include "rl/checkpoint.h"
 #include "rl/runner.h"
+#include "rl/warm_start.h"
 
 namespace hmloco::app {
 namespace {
@@ -25,6 +28,7 @@ struct TrainOptions {
   ConfigOptions config;
   std::string run_dir;
   std::string resume;
+  std::string init_from;
 };
 
 std::string FormatDuration(double seconds) {
@@ -58,16 +62,36 @@ void RunTrain(const TrainOptions& o) {
     if (!fs::exists(resolved)) throw ConfigFileError(resolved + ": no such file (not a run dir?)");
     return LoadAppConfig(resolved, o.config.overrides);
   }();
-  const std::string dir = !o.resume.empty() ? o.resume : o.run_dir;
-  const RunDirectory run = RunDirectory::Create(config.runner.name, config.doc, dir);
+  if (!o.resume.empty() && !o.init_from.empty()) {
+    throw std::runtime_error("--resume continues a run and --init-from starts a new one: give one");
+  }
+  // Everything that can fail on the inputs (env, networks, the warm start) runs before the run
+  // directory is created, so a bad input leaves no directory and touches no file.
   auto env = MakeVecEnv(config);
   rl::OnPolicyRunner runner(env.get(), config.policy, config.ppo, config.runner.seed);
-  const rl::CheckpointContract contract = MakePolicyContract(*env);
+  rl::CheckpointContract contract = MakePolicyContract(*env);
+  std::string warm_start_summary;
+  if (!o.init_from.empty()) {
+    if (!fs::exists(o.init_from)) throw std::runtime_error(o.init_from + ": no such file");
+    const std::string target = o.config.config.empty() ? "the train config" : o.config.config;
+    warm_start_summary = rl::InitFromPolicy(o.init_from, contract, target,
+                                            &runner.actor_critic()).Summary();
+    contract.SetString("init_from", o.init_from);
+  }
+  const std::string dir = !o.resume.empty() ? o.resume : o.run_dir;
+  const RunDirectory run = RunDirectory::Create(config.runner.name, config.doc, dir);
   const std::string config_text = config.doc.Dump();
   const std::string latest = run.File("checkpoint.h5");
+  if (!warm_start_summary.empty()) {
+    spdlog::info("initialised from {}:\n{}", o.init_from, warm_start_summary);
+  }
   if (!o.resume.empty()) {
     if (!fs::exists(latest)) throw std::runtime_error(latest + ": no checkpoint to resume from");
-    rl::LoadRunnerCheckpoint(latest, &runner);
+    const rl::CheckpointInfo resumed = rl::LoadRunnerCheckpoint(latest, &runner);
+    // A run started with --init-from keeps saying so.
+    if (resumed.contract.Has("init_from")) {
+      contract.SetString("init_from", resumed.contract.GetString("init_from"));
+    }
     runner.set_max_iterations(config.ppo.max_iterations);
     spdlog::info("resumed {} at iteration {} ({} env steps), lr {:.2e}", latest,
                  runner.iteration(), runner.total_env_steps(), runner.ppo().learning_rate());
@@ -77,7 +101,7 @@ void RunTrain(const TrainOptions& o) {
                env->num_envs(), config.ppo.num_steps_per_env, runner.max_iterations(),
                env->policy_obs_dim(), env->critic_obs_dim(), env->action_dim());
 
-  MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names);
+  MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names, env->gauge_names());
   auto save = [&](const char* why) {
     rl::SaveRunnerCheckpoint(latest, runner, config_text, CodeVersion(), contract);
     spdlog::info("checkpoint ({}): {} at iteration {}", why, latest, runner.iteration());
@@ -121,6 +145,9 @@ void AddTrainCommand(CLI::App& app) {
   AddConfigOptions(cmd, &o->config, ResolveTrainConfigPath());
   cmd->add_option("--run-dir", o->run_dir, "run directory (default runs/<name>-<timestamp>)");
   cmd->add_option("--resume", o->resume, "continue the run in this directory");
+  cmd->add_option("--init-from", o->init_from,
+                  "start from this policy's weights (checkpoint or export); observation terms "
+                  "it lacks start at zero");
   cmd->callback([o]() { RunTrain(*o); });
 }
 

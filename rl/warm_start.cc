@@ -1,0 +1,203 @@
+#include "rl/warm_start.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <tuple>
+
+namespace hmloco::rl {
+namespace {
+
+struct Slice {
+  std::string name;
+  int offset = 0;
+  int size = 0;
+};
+
+std::string Shape(const nn::Matrix& m) {
+  return "(" + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + ")";
+}
+
+// The group's slices as the contract records them; `who` names the contract's owner in errors.
+std::vector<Slice> ReadSlices(const CheckpointContract& contract, const std::string& group,
+                              const std::string& who) {
+  const std::string prefix = "obs." + group + ".";
+  for (const char* field : {"slice_names", "slice_offsets", "slice_sizes"}) {
+    if (!contract.Has(prefix + field)) {
+      throw std::runtime_error(who + ": the policy contract has no " + prefix + field +
+                               " (the observation layout is needed to map the first layer)");
+    }
+  }
+  const auto& names = contract.GetStrings(prefix + "slice_names");
+  const auto& offsets = contract.GetVector(prefix + "slice_offsets");
+  const auto& sizes = contract.GetVector(prefix + "slice_sizes");
+  if (offsets.size() != names.size() || sizes.size() != names.size()) {
+    throw std::runtime_error(who + ": " + prefix + "slice_names, slice_offsets and slice_sizes "
+                             "have different lengths");
+  }
+  std::vector<Slice> slices;
+  for (size_t i = 0; i < names.size(); ++i) {
+    slices.push_back({names[i], static_cast<int>(offsets[i]), static_cast<int>(sizes[i])});
+  }
+  return slices;
+}
+
+// For every target column, the source column it takes its weights from (-1: starts at zero).
+std::vector<int> MapColumns(const std::vector<Slice>& source, const std::vector<Slice>& target,
+                            int target_dim, WarmStartGroupReport* report) {
+  std::vector<int> from(target_dim, -1);
+  for (const Slice& t : target) {
+    const Slice* match = nullptr;
+    for (const Slice& s : source) {
+      if (s.name == t.name && s.size == t.size) match = &s;
+    }
+    if (!match) {
+      report->zeroed.push_back(t.name);
+      continue;
+    }
+    report->copied.push_back(t.name);
+    for (int k = 0; k < t.size; ++k) from[t.offset + k] = match->offset + k;
+  }
+  return from;
+}
+
+void CheckLayout(const std::vector<Slice>& slices, int dim, const std::string& group,
+                 const std::string& who) {
+  int end = 0;
+  for (const Slice& s : slices) {
+    if (s.offset < 0 || s.size < 0 || s.offset + s.size > dim) {
+      throw std::runtime_error(who + ": obs." + group + " slice '" + s.name +
+                               "' lies outside the " + std::to_string(dim) + " network inputs");
+    }
+    end = std::max(end, s.offset + s.size);
+  }
+  if (end != dim) {
+    throw std::runtime_error(who + ": obs." + group + " slices cover " + std::to_string(end) +
+                             " of the " + std::to_string(dim) + " network inputs");
+  }
+}
+
+void MapNormalizer(const ObservationNormalizer* source, ObservationNormalizer* target,
+                   const std::vector<int>& from, const std::string& group,
+                   const std::string& path, const std::string& target_description) {
+  if (!source && !target) return;
+  if (!source || !target) {
+    const std::string key = group == "policy" ? "actor" : "critic";
+    throw std::runtime_error(path + ": policy." + key + "_obs_normalization is " +
+                             (source ? "on" : "off") + " in the file but " +
+                             (target ? "on" : "off") + " in " + target_description);
+  }
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(target->dim());
+  Eigen::VectorXd var = Eigen::VectorXd::Ones(target->dim());
+  for (int j = 0; j < target->dim(); ++j) {
+    if (from[j] < 0) continue;
+    mean[j] = source->mean()[from[j]];
+    var[j] = source->var()[from[j]];
+  }
+  target->SetState(mean, var, source->count());
+}
+
+}  // namespace
+
+std::string WarmStartReport::Summary() const {
+  std::string text;
+  for (const WarmStartGroupReport& g : groups) {
+    auto join = [](const std::vector<std::string>& v) {
+      std::string s;
+      for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+      return s.empty() ? std::string("none") : s;
+    };
+    text += (text.empty() ? "" : "\n") + g.group + ": copied " + join(g.copied) +
+            "; zero-initialised " + join(g.zeroed);
+  }
+  return text;
+}
+
+WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract& target_contract,
+                               const std::string& target_description, ActorCritic* target) {
+  CheckpointInfo info;
+  std::unique_ptr<ActorCritic> source = LoadPolicy(path, &info);
+  const CheckpointContract& source_contract = info.contract;
+  const std::string both = path + " vs " + target_description;
+
+  if (source->action_dim() != target->action_dim()) {
+    throw std::runtime_error(both + ": policy.action_dim is " +
+                             std::to_string(source->action_dim()) + " in the file, " +
+                             std::to_string(target->action_dim()) + " in the new policy");
+  }
+  if (source_contract.Has("joint_names") && target_contract.Has("joint_names") &&
+      source_contract.GetStrings("joint_names") != target_contract.GetStrings("joint_names")) {
+    const auto& a = source_contract.GetStrings("joint_names");
+    const auto& b = target_contract.GetStrings("joint_names");
+    size_t i = 0;
+    while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+    throw std::runtime_error(both + ": contract joint_names differ at action " +
+                             std::to_string(i) + " ('" + (i < a.size() ? a[i] : "") + "' vs '" +
+                             (i < b.size() ? b[i] : "") + "')");
+  }
+  if (source->config().activation != target->config().activation) {
+    throw std::runtime_error(both + ": policy.activation is '" + source->config().activation +
+                             "' in the file, '" + target->config().activation + "' in the new one");
+  }
+
+  WarmStartReport report;
+  report.source = path;
+  std::map<std::string, std::vector<int>> first_layer_columns;  // param name -> column map
+  for (const auto& [group, param, dim_source, dim_target] :
+       {std::tuple{std::string("policy"), std::string("actor.0.weight"), source->actor_obs_dim(),
+                   target->actor_obs_dim()},
+        std::tuple{std::string("critic"), std::string("critic.0.weight"),
+                   source->critic_obs_dim(), target->critic_obs_dim()}}) {
+    const std::vector<Slice> from_slices = ReadSlices(source_contract, group, path);
+    const std::vector<Slice> to_slices = ReadSlices(target_contract, group, target_description);
+    CheckLayout(from_slices, dim_source, group, path);
+    CheckLayout(to_slices, dim_target, group, target_description);
+    WarmStartGroupReport g{group, {}, {}};
+    first_layer_columns[param] = MapColumns(from_slices, to_slices, dim_target, &g);
+    report.groups.push_back(std::move(g));
+  }
+
+  std::map<std::string, nn::Param> source_params;
+  for (const nn::Param& p : source->Parameters()) source_params[p.name] = p;
+  for (const nn::Param& p : target->Parameters()) {
+    auto it = source_params.find(p.name);
+    if (it == source_params.end()) {
+      throw std::runtime_error(both + ": " + p.name + " is not in the file (other hidden sizes: "
+                               "policy.actor_hidden_dims / critic_hidden_dims must match)");
+    }
+    const nn::Matrix& from = *it->second.value;
+    nn::Matrix& to = *p.value;
+    auto columns = first_layer_columns.find(p.name);
+    if (columns != first_layer_columns.end()) {
+      if (from.rows() != to.rows()) {
+        throw std::runtime_error(both + ": " + p.name + " has " + std::to_string(from.rows()) +
+                                 " units in the file, " + std::to_string(to.rows()) +
+                                 " in the new policy (policy.*_hidden_dims must match)");
+      }
+      to.setZero();
+      for (int j = 0; j < to.cols(); ++j) {
+        if (columns->second[j] >= 0) to.col(j) = from.col(columns->second[j]);
+      }
+      continue;
+    }
+    if (from.rows() != to.rows() || from.cols() != to.cols()) {
+      throw std::runtime_error(both + ": " + p.name + " is " + Shape(from) + " in the file, " +
+                               Shape(to) + " in the new policy (policy.*_hidden_dims must match)");
+    }
+    to = from;
+  }
+  if (source_params.size() != target->Parameters().size()) {
+    throw std::runtime_error(both + ": the file has " + std::to_string(source_params.size()) +
+                             " tensors, the new policy " +
+                             std::to_string(target->Parameters().size()) +
+                             " (policy.*_hidden_dims must match)");
+  }
+  MapNormalizer(source->actor_normalizer(), target->actor_normalizer(),
+                first_layer_columns["actor.0.weight"], "policy", path, target_description);
+  MapNormalizer(source->critic_normalizer(), target->critic_normalizer(),
+                first_layer_columns["critic.0.weight"], "critic", path, target_description);
+  return report;
+}
+
+}  // namespace hmloco::rl

@@ -1,0 +1,44 @@
+// Warm start across observation changes (hmloco train --init-from FILE): a new actor-critic takes
+// its weights from a trained policy whose observation groups may differ (a heightmap added, a
+// heightmap of another grid, a term removed). Each group's layout comes from the two policies'
+// contracts ("obs.<group>.slice_names / slice_offsets / slice_sizes"):
+//   - the first layer of actor and critic is copied column by column for every slice present in
+//     both with the same name and size; columns of new slices (or of a slice whose size changed)
+//     start at zero, so at iteration 0 the new policy acts exactly as the old one on the same
+//     state whatever the new inputs hold;
+//   - every other tensor (deeper layers, biases, log_std) is copied when its name and shape
+//     match; a hidden size or action size that differs is an error naming both files;
+//   - normalizer statistics follow the same column mapping (new columns: mean 0, var 1).
+// The joint order (the action) must be the same. Optimizer state and counters are not touched.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "policy/actor_critic.h"
+#include "rl/checkpoint.h"
+
+namespace hmloco::rl {
+
+// What the warm start did, per observation group, for the log and the tests.
+struct WarmStartGroupReport {
+  std::string group;                // "policy" (the actor) or "critic"
+  std::vector<std::string> copied;  // slices whose columns came from the file
+  std::vector<std::string> zeroed;  // slices that start at zero
+};
+
+struct WarmStartReport {
+  std::string source;  // the file
+  std::vector<WarmStartGroupReport> groups;
+  std::string Summary() const;  // one line per group
+};
+
+// Initializes `target` (built for `target_contract`, e.g. the env's MakePolicyContract) from the
+// policy in `path`. `target_description` names the target in errors (e.g. the config file).
+// Throws std::runtime_error naming the file (and the target) and the field on any mismatch
+// that cannot be mapped: another joint order or action size, other hidden sizes or activation,
+// normalization on in one and off in the other, a contract without observation slices.
+WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract& target_contract,
+                               const std::string& target_description, ActorCritic* target);
+
+}  // namespace hmloco::rl
