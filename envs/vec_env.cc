@@ -167,6 +167,12 @@ long VecEnv::unstable_count() const {
   return total;
 }
 
+EnvMirrors VecEnv::Mirrors() const {
+  MirrorContext context{JointMirror(model_.get(), *pd_), spec_.heightmap_grid.nx,
+                        spec_.heightmap_grid.ny};
+  return {policy_group_->Mirror(context), critic_group_->Mirror(context), context.joints};
+}
+
 std::vector<std::string> VecEnv::gauge_names() const {
   std::vector<std::string> names;
   if (terrain_->is_plane()) return names;

@@ -49,6 +49,14 @@ struct StepTimings {
   int steps = 0;
 };
 
+// The left-right mirror of the env's observation groups and actions (envs/observations/
+// observation_mirror.h), for symmetry augmentation.
+struct EnvMirrors {
+  SignedPermutation policy_obs;  // (policy_obs_dim)
+  SignedPermutation critic_obs;  // (critic_obs_dim)
+  SignedPermutation actions;     // (action_dim)
+};
+
 class VecEnv : public VecEnvInterface {
  public:
   // Throws ConfigError naming the config path of any invalid setting.
@@ -67,6 +75,9 @@ class VecEnv : public VecEnvInterface {
   const Eigen::MatrixXd& heightmap() const { return heightmap_; }
   const Eigen::MatrixXd& heightmap_ground_truth() const { return *heightmap_gt_; }
   int threads() const { return threads_; }
+  // Throws ConfigError naming the observation term without a mirror rule, or the joint that is
+  // not the mirror of its partner.
+  EnvMirrors Mirrors() const;
   // MuJoCo warnings / non-finite states seen (each ended that env's episode).
   long unstable_count() const;
 

@@ -19,49 +19,49 @@ std::vector<std::pair<std::string, ObservationTermDef>> ObservationTermCatalog(i
   std::vector<std::pair<std::string, ObservationTermDef>> catalog = {
       {"base_lin_vel", {3, [](const ObservationInput& in, double* o) {
                           Copy3(in.state->base_lin_vel_b, o);
-                        }}},
+                        }, MirrorRule::kVector}},
       {"base_ang_vel", {3, [](const ObservationInput& in, double* o) {
                           Copy3(in.state->base_ang_vel_b, o);
-                        }}},
+                        }, MirrorRule::kAxial}},
       {"projected_gravity", {3, [](const ObservationInput& in, double* o) {
                                Copy3(in.state->projected_gravity_b, o);
-                             }}},
+                             }, MirrorRule::kVector}},
       {"velocity_commands", {3, [](const ObservationInput& in, double* o) {
                                const VelocityCommand& c = in.state->command;
                                o[0] = c.vx, o[1] = c.vy, o[2] = c.wz;
-                             }}},
+                             }, MirrorRule::kCommand}},
       {"joint_pos_rel", {num_joints, [](const ObservationInput& in, double* o) {
                            CopyVector(in.state->joint_pos_rel, o);
-                         }}},
+                         }, MirrorRule::kJoints}},
       {"joint_vel", {num_joints, [](const ObservationInput& in, double* o) {
                        CopyVector(in.state->joint_vel, o);
-                     }}},
+                     }, MirrorRule::kJoints}},
       {"last_action", {num_joints, [](const ObservationInput& in, double* o) {
                          CopyVector(in.state->action, o);
-                       }}},
+                       }, MirrorRule::kJoints}},
       // The gait clock as a point on the unit circle, continuous across the period boundary.
       {"gait_phase", {2, [](const ObservationInput& in, double* o) {
                         const double angle = 2.0 * M_PI * in.state->gait_phase;
                         o[0] = std::sin(angle), o[1] = std::cos(angle);
-                      }}},
+                      }, MirrorRule::kHalfPeriod}},
   };
   if (num_points > 0) {
     catalog.push_back({"heightmap", {num_points, [num_points](const ObservationInput& in,
                                                               double* o) {
                                        std::memcpy(o, in.heightmap, sizeof(double) * num_points);
-                                     }}});
+                                     }, MirrorRule::kGridRows}});
     catalog.push_back({"heightmap_gt", {num_points, [num_points](const ObservationInput& in,
                                                                  double* o) {
                                           std::memcpy(o, in.heightmap_gt,
                                                       sizeof(double) * num_points);
-                                        }}});
+                                        }, MirrorRule::kGridRows}});
   }
   return catalog;
 }
 
 ObservationGroup::ObservationGroup(const std::string& path, const ObservationGroupConfig& config,
                                    int num_joints, int num_points, bool drop_heightmap)
-    : noise_(config.noise), history_(config.history) {
+    : path_(path), noise_(config.noise), history_(config.history) {
   if (config.history < 1) {
     throw ConfigError(path + ".history", "must be >= 1, got " + std::to_string(config.history));
   }
@@ -97,6 +97,22 @@ ObservationGroup::ObservationGroup(const std::string& path, const ObservationGro
       offset += term_defs_[i].size;
     }
   }
+}
+
+SignedPermutation ObservationGroup::Mirror(const MirrorContext& context) const {
+  SignedPermutation frame;
+  for (size_t i = 0; i < term_defs_.size(); ++i) {
+    if (term_defs_[i].mirror == MirrorRule::kNone) {
+      throw ConfigError(path_ + ".terms[" + std::to_string(i) + "].name",
+                        "observation term '" + term_configs_[i].name +
+                            "' has no left-right mirror rule (needed by the symmetry "
+                            "augmentation)");
+    }
+    frame.Append(TermMirror(term_defs_[i].mirror, term_defs_[i].size, context));
+  }
+  SignedPermutation all;
+  for (int h = 0; h < history_; ++h) all.Append(frame);
+  return all;
 }
 
 void ObservationGroup::Allocate(int num_envs) { frames_.setZero(dim(), num_envs); }

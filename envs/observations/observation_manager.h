@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "envs/env_config.h"
+#include "envs/observations/observation_mirror.h"
 #include "envs/random.h"
 #include "envs/robot_state.h"
 
@@ -27,10 +28,12 @@ struct ObservationSlice {
   int size = 0;
 };
 
-// A term's size and fill function; sizes come from the robot and the grid.
+// A term's size, fill function and left-right mirror rule; sizes come from the robot and the
+// grid.
 struct ObservationTermDef {
   int size = 0;
   std::function<void(const ObservationInput&, double* out)> fill;
+  MirrorRule mirror = MirrorRule::kNone;
 };
 
 // The explicit name -> term map for a robot with `num_joints` joints and a heightmap of
@@ -52,6 +55,9 @@ class ObservationGroup {
   // Slices of the full observation (history frames oldest first, each frame in term order).
   const std::vector<ObservationSlice>& slices() const { return slices_; }
   const std::vector<ObservationTermConfig>& terms() const { return term_configs_; }
+  // The group's mirror (every history frame mirrored in place; scale, symmetric clip and noise
+  // commute with it). Throws ConfigError("<path>.terms[i].name", ...) for a term without a rule.
+  SignedPermutation Mirror(const MirrorContext& context) const;
 
   // Computes env's newest frame and writes the stacked observation into out (dim). On reset,
   // the history is filled with the current frame.
@@ -61,6 +67,7 @@ class ObservationGroup {
   std::vector<ObservationTermConfig> term_configs_;
   std::vector<ObservationTermDef> term_defs_;
   std::vector<ObservationSlice> slices_;
+  std::string path_;
   bool noise_ = true;
   int frame_dim_ = 0;
   int history_ = 1;
