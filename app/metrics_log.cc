@@ -10,6 +10,7 @@ namespace {
 constexpr const char* kFixedColumns[] = {
     "iteration",   "env_steps",     "steps_per_s",  "mean_reward",   "mean_episode_length_s",
     "fall_rate",   "terrain_level", "episodes",     "loss/surrogate", "loss/value",
+    "loss/extension",
     "entropy",     "kl",            "clip_fraction", "grad_norm",     "lr",
     "action_std",  "collect_s",     "update_s",     "elapsed_s"};
 
@@ -49,11 +50,11 @@ MetricsLog::~MetricsLog() {
 
 void MetricsLog::Write(const rl::IterationLog& log) {
   const rl::PpoStats& p = log.ppo;
-  std::fprintf(file_, "%d,%lld,%.1f,%.6g,%.4f,%.4f,%.3f,%d,%.6g,%.6g,%.6g,%.6g,%.4f,%.4g,%.4g,%.4f,"
+  std::fprintf(file_, "%d,%lld,%.1f,%.6g,%.4f,%.4f,%.3f,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4g,%.4g,%.4f,"
                       "%.3f,%.3f,%.1f",
                log.iteration, static_cast<long long>(log.total_env_steps), log.steps_per_s,
                log.mean_reward, log.mean_episode_length_s, log.termination_rate, log.terrain_level,
-               log.episodes, p.surrogate_loss, p.value_loss, p.entropy, p.kl, p.clip_fraction,
+               log.episodes, p.surrogate_loss, p.value_loss, p.extension_loss, p.entropy, p.kl, p.clip_fraction,
                p.grad_norm, p.learning_rate, p.action_std, log.collection_s, log.update_s,
                log.elapsed_s);
   for (double v : log.episode_means) std::fprintf(file_, ",%.6g", v);

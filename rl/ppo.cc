@@ -108,6 +108,7 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
       stats.kl += step.kl;
       stats.clip_fraction += step.clip_fraction;
       stats.grad_norm += step.grad_norm;
+      stats.extension_loss += step.extension_loss;
       ++stats.num_minibatch_updates;
     }
   }
@@ -118,18 +119,27 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
   stats.kl /= n;
   stats.clip_fraction /= n;
   stats.grad_norm /= n;
+  stats.extension_loss /= n;
   stats.learning_rate = optimizer_->learning_rate();
   stats.action_std = ac.MeanActionStd();
   return stats;
 }
 
-MinibatchStats Ppo::UpdateMinibatch(const Minibatch& batch, const Eigen::MatrixXf& old_log_std) {
+MinibatchStats Ppo::UpdateMinibatch(const Minibatch& original, const Eigen::MatrixXf& old_log_std) {
   ActorCritic& ac = *actor_critic_;
   const float clip = static_cast<float>(config_.clip_param);
   MinibatchStats stats;
+  const Minibatch& batch = extension_ ? extension_->Extend(original) : original;
   ac.Evaluate(batch.actor_obs, batch.critic_obs, batch.actions);
-  stats.kl =
-      GaussianKlMean(batch.old_action_mean, old_log_std, ac.eval_action_mean(), ac.log_std());
+  // The KL of the lr schedule is measured on the collected samples only.
+  if (batch.size() == original.size()) {
+    stats.kl =
+        GaussianKlMean(batch.old_action_mean, old_log_std, ac.eval_action_mean(), ac.log_std());
+  } else {
+    kl_old_mean_ = original.old_action_mean;
+    kl_mean_ = ac.eval_action_mean().leftCols(original.size());
+    stats.kl = GaussianKlMean(kl_old_mean_, old_log_std, kl_mean_, ac.log_std());
+  }
   if (config_.adaptive()) {
     optimizer_->set_learning_rate(
         AdaptLearningRate(optimizer_->learning_rate(), stats.kl, config_.AdaptiveLr()));
@@ -143,9 +153,10 @@ MinibatchStats Ppo::UpdateMinibatch(const Minibatch& batch, const Eigen::MatrixX
   grad_values_ *= static_cast<float>(config_.value_loss_coef);
   stats.entropy = ac.Entropy();
 
-  // loss = surrogate + c_v value_loss - c_e entropy
+  // loss = surrogate + c_v value_loss - c_e entropy (+ the extension's loss)
   ac.ZeroGrad();
   ac.Backward(grad_log_prob_, grad_values_, -config_.entropy_coef);
+  if (extension_) stats.extension_loss = extension_->AccumulateGradients(ac, original);
   stats.grad_norm = nn::ClipGradNorm(params_, config_.max_grad_norm);
   optimizer_->Step();
   return stats;

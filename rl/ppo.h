@@ -11,6 +11,7 @@
 #include "policy/actor_critic.h"
 #include "policy/nn/adam.h"
 #include "rl/adaptive_lr.h"
+#include "rl/ppo_extension.h"
 #include "rl/rollout_storage.h"
 
 namespace hmloco::rl {
@@ -50,6 +51,7 @@ struct PpoStats {
   double kl = 0.0;             // mean KL(old || new) before each step
   double clip_fraction = 0.0;  // share of samples with |ratio - 1| > clip
   double grad_norm = 0.0;      // global gradient norm before clipping
+  double extension_loss = 0.0;  // the extension's own loss (e.g. the mirror loss), 0 without
   double learning_rate = 0.0;  // after the update
   double action_std = 0.0;     // mean over action dims, after the update
   int num_minibatch_updates = 0;
@@ -63,6 +65,7 @@ struct MinibatchStats {
   double kl = 0.0;
   double clip_fraction = 0.0;
   double grad_norm = 0.0;  // before clipping
+  double extension_loss = 0.0;
 };
 
 class Ppo {
@@ -86,18 +89,22 @@ class Ppo {
   const nn::Adam& optimizer() const { return *optimizer_; }
   ActorCritic& actor_critic() { return *actor_critic_; }
   const PpoConfig& config() const { return config_; }
+  // An add-on to every minibatch step (not owned; null = none). See rl/ppo_extension.h.
+  void set_extension(PpoExtension* extension) { extension_ = extension; }
 
  private:
   ActorCritic* actor_critic_;
   PpoConfig config_;
   std::vector<nn::Param> params_;
   std::unique_ptr<nn::Adam> optimizer_;
+  PpoExtension* extension_ = nullptr;
   // Update scratch, reused across minibatches.
   std::vector<int> permutation_;  // (num_samples)
   Minibatch batch_;
   Eigen::MatrixXf old_log_std_;    // (action_dim x 1) the policy's log-std at collection
   Eigen::MatrixXf grad_log_prob_;  // (1 x minibatch)
   Eigen::MatrixXf grad_values_;    // (1 x minibatch)
+  Eigen::MatrixXf kl_old_mean_, kl_mean_;  // (action_dim x minibatch) KL inputs of an extended batch
 };
 
 }  // namespace hmloco::rl

@@ -17,6 +17,7 @@
 #include "app/version.h"
 #include "rl/checkpoint.h"
 #include "rl/runner.h"
+#include "rl/symmetry.h"
 #include "rl/warm_start.h"
 
 namespace hmloco::app {
@@ -70,6 +71,18 @@ void RunTrain(const TrainOptions& o) {
   auto env = MakeVecEnv(config);
   rl::OnPolicyRunner runner(env.get(), config.policy, config.ppo, config.runner.seed);
   rl::CheckpointContract contract = MakePolicyContract(*env);
+  std::unique_ptr<rl::SymmetryExtension> symmetry;
+  if (config.symmetry.enabled()) {
+    try {
+      const EnvMirrors mirrors = env->Mirrors();
+      symmetry = std::make_unique<rl::SymmetryExtension>(config.symmetry, mirrors.policy_obs,
+                                                         mirrors.critic_obs, mirrors.actions,
+                                                         runner.actor_critic());
+    } catch (const ConfigError& e) {
+      RethrowWithFile(config.doc, e);
+    }
+    runner.ppo().set_extension(symmetry.get());
+  }
   std::string warm_start_summary;
   if (!o.init_from.empty()) {
     if (!fs::exists(o.init_from)) throw std::runtime_error(o.init_from + ": no such file");

@@ -8,12 +8,13 @@
 namespace hmloco::app {
 
 AppConfig ReadAppConfig(YamlDocument doc) {
-  AppConfig config{std::move(doc), {}, {}, {}, {}, {}, {}};
+  AppConfig config{std::move(doc), {}, {}, {}, {}, {}, {}, {}};
   ConfigReader root(config.doc, config.doc.root(), "");
   ReadEnvConfig(root, &config.env);
   ReadPolicyConfig(root.Child("policy"), &config.policy);
   ReadPpoConfig(root.Child("ppo"), &config.ppo);
   ReadRunnerConfig(root.Child("runner"), &config.runner);
+  ReadSymmetryConfig(root.Child("symmetry"), &config.symmetry);
   ReadSensorsConfig(root.Child("sensors"), &config.sensors);
   ReadDatasetConfig(root.Child("dataset"), &config.dataset);
   root.Finish();

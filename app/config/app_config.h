@@ -21,6 +21,7 @@ struct AppConfig {
   ActorCriticConfig policy;
   rl::PpoConfig ppo;
   RunnerConfig runner;
+  rl::SymmetryConfig symmetry;
   SensorsConfig sensors;
   DatasetConfig dataset;
 };

@@ -42,4 +42,10 @@ void ReadRunnerConfig(ConfigReader r, RunnerConfig* c) {
   r.Finish();
 }
 
+void ReadSymmetryConfig(ConfigReader r, rl::SymmetryConfig* c) {
+  r.Get("data_augmentation", &c->data_augmentation);
+  r.Get("mirror_loss_coef", &c->mirror_loss_coef, 0.0, 1e6);
+  r.Finish();
+}
+
 }  // namespace hmloco::app

@@ -4,6 +4,7 @@
 #include "app/config/config_reader.h"
 #include "policy/actor_critic.h"
 #include "rl/ppo.h"
+#include "rl/symmetry.h"
 
 namespace hmloco::app {
 
@@ -17,5 +18,6 @@ struct RunnerConfig {
 void ReadPolicyConfig(ConfigReader reader, ActorCriticConfig* config);
 void ReadPpoConfig(ConfigReader reader, rl::PpoConfig* config);
 void ReadRunnerConfig(ConfigReader reader, RunnerConfig* config);
+void ReadSymmetryConfig(ConfigReader reader, rl::SymmetryConfig* config);
 
 }  // namespace hmloco::app
