@@ -19,6 +19,7 @@ struct FootState {
   double last_contact_time = 0.0;  // duration of the last completed stance (s)
   double contact_force = 0.0;    // normal force from the terrain (N)
   Eigen::Vector3d pos_w = Eigen::Vector3d::Zero();  // foot body position, world frame
+  double height = 0.0;  // foot body origin above the terrain directly under it (m)
   Eigen::Vector3d vel_w = Eigen::Vector3d::Zero();  // foot body linear velocity, world frame
 };
 

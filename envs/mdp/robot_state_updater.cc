@@ -89,6 +89,8 @@ void RobotStateUpdater::UpdateKinematics(const mjData* d, const TerrainMap& terr
     s->feet[f].pos_w = Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1],
                                        d->xpos[3 * body + 2]);
     s->feet[f].vel_w = Eigen::Vector3d(vel[3], vel[4], vel[5]);
+    s->feet[f].height = s->feet[f].pos_w.z() - terrain.Height(s->feet[f].pos_w.x(),
+                                                               s->feet[f].pos_w.y());
   }
 }
 
@@ -100,9 +102,11 @@ void RobotStateUpdater::Reset(const mjData* d, const TerrainMap& terrain, RobotS
   s->last_action.setZero();
   for (FootState& foot : s->feet) {
     const Eigen::Vector3d pos = foot.pos_w, vel = foot.vel_w;
+    const double height = foot.height;
     foot = FootState();
     foot.pos_w = pos;
     foot.vel_w = vel;
+    foot.height = height;
   }
   s->illegal_contact = false;
   s->terminated = false;

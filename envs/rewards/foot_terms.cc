@@ -65,6 +65,24 @@ std::unique_ptr<RewardTerm> MakeFeetSlide(const RewardTermConfig& c, const Rewar
   });
 }
 
+// Unitree rl_gym's feet_swing_height, over the terrain: sum over feet in the air of
+// (height - target)^2, height = the foot body's origin above the terrain directly under it, so
+// a swing over a stair edge must clear the edge, not the floor it left. 0 for standing commands.
+std::unique_ptr<RewardTerm> MakeFeetSwingHeight(const RewardTermConfig& c, const RewardSetup&) {
+  TermParams p(c);
+  const double target = p.PositiveNumber("target", 0.12);
+  const double command_threshold = p.NonNegativeNumber("command_threshold", 0.1);
+  p.CheckNoUnknown();
+  return MakeLambdaTerm([target, command_threshold](const RobotState& s) {
+    if (IsStandingCommand(s.command, command_threshold)) return 0.0;
+    double sum = 0.0;
+    for (const FootState& f : s.feet) {
+      if (!f.in_contact) sum += (f.height - target) * (f.height - target);
+    }
+    return sum;
+  });
+}
+
 // Number of feet (0..2) whose contact matches the gait clock: the left foot should be in stance
 // while gait_phase < stance_share, the right foot half a period later (unitree rl_gym's
 // "contact" reward). For standing commands both feet should be down.

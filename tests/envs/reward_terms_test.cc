@@ -425,6 +425,24 @@ TEST(RewardTerms, FeetSlideCountsOnlyFeetInContact) {
   EXPECT_NEAR(term->Compute(s), 2.5, 1e-12);
 }
 
+TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerrain) {
+  auto term = Build("feet_swing_height", {{"target", 0.1}});
+  RobotState s = MakeState();
+  s.command.vx = 0.5;
+  s.feet[0].in_contact = s.feet[1].in_contact = true;
+  s.feet[0].height = s.feet[1].height = 0.04;  // planted feet are not swinging
+  EXPECT_EQ(term->Compute(s), 0.0);
+  s.feet[1].in_contact = false;
+  s.feet[1].height = 0.07;  // 3 cm short
+  EXPECT_NEAR(term->Compute(s), 0.03 * 0.03, 1e-12);
+  s.feet[1].height = 0.15;  // 5 cm too high
+  EXPECT_NEAR(term->Compute(s), 0.05 * 0.05, 1e-12);
+  s.feet[0].in_contact = false;  // both up: both count
+  EXPECT_NEAR(term->Compute(s), 0.05 * 0.05 + 0.06 * 0.06, 1e-12);
+  s.command.vx = 0.0;  // standing: no gait asked for
+  EXPECT_EQ(term->Compute(s), 0.0);
+}
+
 TEST(RewardTerms, FeetGaitCountsFeetWhoseContactMatchesTheClock) {
   auto term = Build("feet_gait");  // stance_share 0.55
   RobotState s = MakeState();
