@@ -23,8 +23,11 @@ commands:
   heading_stiffness: 0.5
 
 # Climbing needs vertical base velocity: no penalty on it (Isaac Lab's rough G1 sets 0 too).
+# The flat gait shuffles: a swing height over the terrain under the foot (Unitree rl_gym's
+# feet_swing_height, here relative to the terrain) asks for feet that clear step edges.
 rewards:
   lin_vel_z_l2: 0.0
+  feet_swing_height: {weight: -20.0, target: 0.10}
 
 observations:
   policy:
@@ -50,7 +53,10 @@ observations:
       - {name: last_action}
       - {name: heightmap_gt}
 
+# A warm start begins with a small step: at 1e-3 the first Adam steps (each parameter moved by
+# ~lr) gave a mean KL of 3.5 in the first iteration and knocked the walker over.
 ppo:
+  learning_rate: 1.0e-4
   max_iterations: 3000
 
 runner:
