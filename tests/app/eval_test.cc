@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -41,7 +42,7 @@ TEST(Eval, ReportsTheClosedLoopHeightmapError) {
   const fs::path dir = fs::temp_directory_path() / "hmloco_eval_test";
   fs::remove_all(dir);
   std::vector<std::string> train = {"train", "--config",
-                                    std::string(HMLOCO_SOURCE_DIR) + "/configs/train/rough.yaml",
+                                    std::string(HMLOCO_SOURCE_DIR) + "/configs/train/terrain.yaml",
                                     "--run-dir", dir.string()};
   train.insert(train.end(), kTiny.begin(), kTiny.end());
   ASSERT_EQ(RunHmloco(train), 0);
@@ -65,6 +66,39 @@ TEST(Eval, ReportsTheClosedLoopHeightmapError) {
   // ~4 envs x ~50 steps x 165 cells: the sample mean is within a few per cent.
   EXPECT_NEAR(noisy["heightmap_mae_cm"].get<double>(), expected_cm, 0.05 * expected_cm);
   EXPECT_NEAR(noisy["heightmap_bias_cm"].get<double>(), 0.0, 0.05);
+  fs::remove_all(dir);
+}
+
+// --out, the per-terrain and per-episode rows, the intervals and the echoed terrain.
+TEST(Eval, WritesRowsPerTerrainAndEpisodeIntoOut) {
+  const fs::path dir = fs::temp_directory_path() / "hmloco_eval_rows_test";
+  fs::remove_all(dir);
+  std::vector<std::string> train = {"train", "--config",
+                                    std::string(HMLOCO_SOURCE_DIR) + "/configs/train/terrain.yaml",
+                                    "--run-dir", (dir / "run").string()};
+  train.insert(train.end(), kTiny.begin(), kTiny.end());
+  ASSERT_EQ(RunHmloco(train), 0);
+  const fs::path out = dir / "eval";
+  const nlohmann::json j =
+      EvalJson((dir / "run" / "checkpoint.h5").string(),
+               {"--out", out.string(), "--set", "terrain.step_min=0.12", "--set",
+                "terrain.step_max=0.12", "--set", "terrain.curriculum=false"});
+  ASSERT_TRUE(fs::exists(out / "eval.json"));
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "eval.json")), j);
+  ASSERT_EQ(j["per_episode"].size(), 4u);
+  int falls = 0;
+  for (const auto& e : j["per_episode"]) falls += e["fell"].get<bool>();
+  EXPECT_DOUBLE_EQ(j["fall_rate"].get<double>(), falls / 4.0);
+  // Envs alternate over the two types.
+  EXPECT_EQ(j["by_terrain"]["flat"]["episodes"], 2);
+  EXPECT_EQ(j["by_terrain"]["rough"]["episodes"], 2);
+  const auto ci = j["fall_rate_ci95"];
+  EXPECT_LE(ci[0].get<double>(), j["fall_rate"].get<double>());
+  EXPECT_GE(ci[1].get<double>(), j["fall_rate"].get<double>());
+  EXPECT_GT(ci[1].get<double>() - ci[0].get<double>(), 0.2);  // 4 episodes say little
+  EXPECT_EQ(j["terrain_params"]["step"][0], 0.12);
+  EXPECT_EQ(j["terrain_params"]["curriculum"], false);
+  EXPECT_TRUE(j.contains("off_terrain"));
   fs::remove_all(dir);
 }
 
