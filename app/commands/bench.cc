@@ -12,6 +12,7 @@ void AddBenchCommand(CLI::App& app) {
   AddBenchEdsCommand(*bench);
   AddBenchSensorsCommand(*bench);
   AddBenchPpoCommand(*bench);
+  AddBenchIterationCommand(*bench);
 }
 
 }  // namespace hmloco::app

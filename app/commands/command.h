@@ -38,6 +38,7 @@ void AddBenchCommand(CLI::App& app);  // the `bench` group; its members:
 void AddBenchEnvCommand(CLI::App& bench);
 void AddBenchEdsCommand(CLI::App& bench);
 void AddBenchSensorsCommand(CLI::App& bench);
+void AddBenchIterationCommand(CLI::App& bench);
 
 // The default config of `dataset` and `bench sensors`: configs/perception/dataset.yaml.
 std::string DefaultDatasetConfigPath();
