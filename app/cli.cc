@@ -34,6 +34,7 @@ int RunCli(int argc, char** argv) {
   AddEnvInfoCommand(app);
   AddTrainCommand(app);
   AddEvalCommand(app);
+  AddRobustnessCommand(app);
   AddPlotCommand(app);
   AddExportPolicyCommand(app);
   AddRenderCommand(app);

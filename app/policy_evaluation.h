@@ -1,0 +1,55 @@
+// Evaluating a policy: the deterministic actor (action mean) on N envs, one episode each, so
+// short (failed) episodes are not over-counted; per-episode rows and their summaries with 95 %
+// intervals. Used by `hmloco eval` and `hmloco robustness`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/config/app_config.h"
+#include "policy/actor_critic.h"
+
+namespace hmloco::app {
+
+struct EpisodeRow {
+  int env = 0;
+  std::string terrain;  // terrain type of the env's column ("flat" on the plane)
+  int level = 0;        // curriculum level the episode ran on
+  int level_after = 0;  // after the curriculum's promote/demote
+  double return_sum = 0, length_s = 0;
+  double lin_err = 0, ang_err = 0;  // time-averaged tracking errors (m/s, rad/s)
+  bool fell = false;         // ended by a termination
+  bool off_terrain = false;  // walked off the tile grid (a truncation, not a fall)
+};
+
+struct PolicyEvaluation {
+  std::vector<EpisodeRow> episodes;  // one per env
+  double max_length_s = 0;
+  std::string heightmap_source;      // empty for a blind policy
+  // The policy's heightmap minus the ground truth over every live step and cell (0 cells for a
+  // blind policy): what a noisy or EDS source costs in the closed loop.
+  double heightmap_abs_sum = 0, heightmap_sum = 0;
+  int64_t heightmap_cells = 0;
+};
+
+// Runs config.env with num_envs = `episodes`. Throws std::runtime_error naming `checkpoint` when
+// the policy's observation or action size does not fit the env.
+PolicyEvaluation EvaluatePolicy(const AppConfig& config, ActorCritic& policy, int episodes,
+                                const std::string& checkpoint);
+
+// Rounded to `digits` significant digits: JSON shows what the episode count supports.
+double Round(double v, int digits = 4);
+// Wilson score interval of a proportion at 95 %.
+std::pair<double, double> Wilson95(double successes, double n);
+// {mean, ci95: [lo, hi]} (normal approximation, mean +- 1.96 s / sqrt(n)).
+nlohmann::json MeanWithInterval(const std::vector<double>& values);
+// episodes, fall_rate (+ ci95), off_terrain, lin / ang error, episode length, return, level.
+nlohmann::json Summarize(const std::vector<const EpisodeRow*>& rows);
+// Summarize over all rows and per terrain type: {"all": ..., "by_terrain": {type: ...}}.
+nlohmann::json SummarizeByTerrain(const std::vector<EpisodeRow>& rows);
+// The terrain as configured (mode, types, difficulty ranges, curriculum).
+nlohmann::json TerrainJson(const TerrainConfig& terrain);
+
+}  // namespace hmloco::app
