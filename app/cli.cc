@@ -35,6 +35,7 @@ int RunCli(int argc, char** argv) {
   AddTrainCommand(app);
   AddEvalCommand(app);
   AddRobustnessCommand(app);
+  AddSweepCommand(app);
   AddPlotCommand(app);
   AddExportPolicyCommand(app);
   AddRenderCommand(app);

@@ -23,8 +23,10 @@ hmloco_add_tests(rl hmloco_rl)
 hmloco_add_tests(perception hmloco_perception)
 hmloco_add_tests(app hmloco_app)
 
-# The env-info test also runs the real binary.
-if(TARGET app_env_info_test)
-  target_compile_definitions(app_env_info_test PRIVATE HMLOCO_BINARY="$<TARGET_FILE:hmloco>")
-  add_dependencies(app_env_info_test hmloco)
-endif()
+# The env-info and sweep tests also run the real binary.
+foreach(test app_env_info_test app_sweep_test)
+  if(TARGET ${test})
+    target_compile_definitions(${test} PRIVATE HMLOCO_BINARY="$<TARGET_FILE:hmloco>")
+    add_dependencies(${test} hmloco)
+  endif()
+endforeach()

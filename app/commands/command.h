@@ -28,6 +28,7 @@ void AddEnvInfoCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddRobustnessCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddExportPolicyCommand(CLI::App& app);  // export_policy.cc
 void AddRenderCommand(CLI::App& app);

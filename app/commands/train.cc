@@ -144,6 +144,10 @@ void RunTrain(const TrainOptions& o) {
       fs::copy_file(latest, run.File("model_" + std::to_string(log.iteration) + ".h5"),
                     fs::copy_options::overwrite_existing);
     }
+    if (config.runner.max_wall_clock_s > 0 && log.elapsed_s >= config.runner.max_wall_clock_s) {
+      spdlog::info("runner.max_wall_clock_s = {} s reached", config.runner.max_wall_clock_s);
+      return false;
+    }
     return !interrupt.requested();
   });
   save(interrupt.requested() ? "interrupted" : "final");

@@ -39,6 +39,7 @@ void ReadRunnerConfig(ConfigReader r, RunnerConfig* c) {
   r.Get("name", &c->name);
   r.Get("save_interval", &c->save_interval, 1, 1000000);
   r.Get("seed", &c->seed, 0);
+  r.Get("max_wall_clock_s", &c->max_wall_clock_s, 0.0, 1e9);
   r.Finish();
 }
 

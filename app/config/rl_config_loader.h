@@ -13,6 +13,7 @@ struct RunnerConfig {
   std::string name = "train";  // run directory prefix
   int save_interval = 50;      // iterations between checkpoints
   int seed = 1;                // network init, action noise, minibatch shuffles
+  double max_wall_clock_s = 0.0;  // stop (and save) after this much training time; 0 = no limit
 };
 
 void ReadPolicyConfig(ConfigReader reader, ActorCriticConfig* config);
