@@ -19,11 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTiny = {
-    "--set", "env.num_envs=4",        "--set", "env.threads=1",
-    "--set", "terrain.num_levels=2",  "--set", "terrain.types=[flat,rough]",
-    "--set", "ppo.max_iterations=1",  "--set", "ppo.num_steps_per_env=8",
-    "--set", "ppo.num_mini_batches=1"};
+const std::vector<std::string> kTiny = TinyTrainSets();
 
 nlohmann::json EvalJson(const std::string& checkpoint, std::vector<std::string> extra) {
   std::vector<std::string> args = {"eval", "--checkpoint", checkpoint, "--episodes", "4", "--json",

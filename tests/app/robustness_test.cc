@@ -21,13 +21,11 @@ namespace fs = std::filesystem;
 TEST(Robustness, RowsPerKindAndLevelWithTheNoiseItPutIn) {
   const fs::path dir = fs::temp_directory_path() / ("hmloco_robustness_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  ASSERT_EQ(RunHmloco({"train", "--config",
-                       std::string(HMLOCO_SOURCE_DIR) + "/configs/train/terrain.yaml", "--run-dir",
-                       (dir / "run").string(), "--set", "env.num_envs=4", "--set",
-                       "env.threads=1", "--set", "terrain.num_levels=2", "--set",
-                       "terrain.types=[flat,rough]", "--set", "ppo.max_iterations=1", "--set",
-                       "ppo.num_steps_per_env=8", "--set", "ppo.num_mini_batches=1"}),
-            0);
+  std::vector<std::string> train = {"train", "--config",
+                                    std::string(HMLOCO_SOURCE_DIR) + "/configs/train/terrain.yaml",
+                                    "--run-dir", (dir / "run").string()};
+  for (const std::string& a : TinyTrainSets()) train.push_back(a);
+  ASSERT_EQ(RunHmloco(train), 0);
   const std::string checkpoint = (dir / "run" / "checkpoint.h5").string();
   const fs::path out = dir / "robustness";
   ASSERT_EQ(RunHmloco({"robustness", "--checkpoint", checkpoint, "--kinds", "gaussian,dropout",

@@ -16,11 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTiny = {
-    "--set", "env.num_envs=4",       "--set", "env.threads=1",
-    "--set", "terrain.num_levels=2", "--set", "terrain.types=[flat,stairs_up]",
-    "--set", "ppo.max_iterations=1", "--set", "ppo.num_steps_per_env=8",
-    "--set", "ppo.num_mini_batches=1"};
+const std::vector<std::string> kTiny = TinyTrainSets("[flat,stairs_up]");
 
 std::string Config(const std::string& name) {
   return std::string(HMLOCO_SOURCE_DIR) + "/configs/train/" + name;
