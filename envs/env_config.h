@@ -29,6 +29,9 @@ struct SimConfig {
   int ls_iterations = 10;       // line-search iterations (mjOption.noslip... kept for the solver)
   std::string solver = "newton";  // newton | cg | pgs
   std::string cone = "pyramidal";  // pyramidal | elliptic
+  // Sphere-heightfield contacts in closed form instead of MuJoCo's prism + MPR
+  // (envs/sphere_heightfield_collision.h). Process-wide; off until measured in training.
+  bool analytic_sphere_hfield = false;
 };
 
 struct JointConfig {

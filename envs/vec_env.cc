@@ -1,5 +1,7 @@
 #include "envs/vec_env.h"
 
+#include "envs/sphere_heightfield_collision.h"
+
 #include <omp.h>
 
 #include <chrono>
@@ -59,6 +61,7 @@ VecEnv::VecEnv(const EnvConfig& config) : config_(config) {
   threads_ = config.threads > 0 ? config.threads : omp_get_max_threads();
 
   // Construct: terrain, model, names -> ids.
+  InstallSphereHeightfieldCollision(config.sim.analytic_sphere_hfield);
   terrain_ = std::make_unique<TerrainMap>(config.terrain);
   model_ = BuildSceneModel(config.robot, config.sim, *terrain_);
   pd_ = std::make_unique<PdController>(model_.get(), config.robot);

@@ -12,6 +12,7 @@
 #include "app/env_factory.h"
 #include "app/run_directory.h"
 #include "envs/random.h"
+#include "envs/sphere_heightfield_collision.h"
 
 namespace hmloco::app {
 namespace {
@@ -23,6 +24,7 @@ struct BenchEnvOptions {
   int envs = 64;
   double seconds = 10.0;
   int round_steps = 50;
+  bool analytic_ab = false;
   bool json = false;
 };
 
@@ -40,8 +42,8 @@ void RunBenchEnv(const BenchEnvOptions& o) {
     for (int k = 0; k < m.size(); ++k) m.data()[k] = static_cast<float>(rng.Normal(0.0, 0.5));
   }
 
-  double physics_s = 0, full_s = 0;
-  long physics_steps = 0, full_steps = 0;
+  double physics_s = 0, full_s = 0, other_s = 0;
+  long physics_steps = 0, full_steps = 0, other_steps = 0;
   env->Reset();
   env->Step(pool[0]);  // warm-up
   env->ClearTimings();
@@ -58,6 +60,16 @@ void RunBenchEnv(const BenchEnvOptions& o) {
     for (int s = 0; s < o.round_steps; ++s) env->StepPhysicsOnly(pool[s % pool.size()]);
     physics_s += std::chrono::duration<double>(Clock::now() - t0).count();
     physics_steps += static_cast<long>(o.round_steps) * n;
+
+    if (o.analytic_ab) {  // the same physics with the other sphere-heightfield collision
+      InstallSphereHeightfieldCollision(!config.env.sim.analytic_sphere_hfield);
+      env->Reset();
+      t0 = Clock::now();
+      for (int s = 0; s < o.round_steps; ++s) env->StepPhysicsOnly(pool[s % pool.size()]);
+      other_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      other_steps += static_cast<long>(o.round_steps) * n;
+      InstallSphereHeightfieldCollision(config.env.sim.analytic_sphere_hfield);
+    }
   }
   const double physics_rate = physics_steps / physics_s;
   const double env_rate = full_steps / full_s;
@@ -86,6 +98,15 @@ void RunBenchEnv(const BenchEnvOptions& o) {
         {"heightmap", t.heightmap / t.total},
         {"observations", t.observations / t.total}}},
   };
+  if (o.analytic_ab) {
+    const double other_rate = other_steps / other_s;
+    const bool analytic = config.env.sim.analytic_sphere_hfield;
+    const double analytic_rate = analytic ? physics_rate : other_rate;
+    const double mujoco_rate = analytic ? other_rate : physics_rate;
+    result["physics_only_mujoco_sphere_hfield_steps_per_s"] = mujoco_rate;
+    result["physics_only_analytic_sphere_hfield_steps_per_s"] = analytic_rate;
+    result["analytic_over_mujoco"] = analytic_rate / mujoco_rate;
+  }
   std::ofstream(run.File("bench_env.json")) << result.dump(2) << "\n";
   if (o.json) {
     std::cout << result.dump(2) << std::endl;
@@ -98,6 +119,13 @@ void RunBenchEnv(const BenchEnvOptions& o) {
                  100 * share(t.physics), 100 * share(t.state), 100 * share(t.rewards),
                  100 * share(t.resets), 100 * t.heightmap / t.total,
                  100 * t.observations / t.total);
+    if (o.analytic_ab) {
+      spdlog::info("physics only, sphere-heightfield contacts: MuJoCo's {:.0f}, analytic {:.0f} "
+                   "env steps/s (x{:.2f})",
+                   result["physics_only_mujoco_sphere_hfield_steps_per_s"].get<double>(),
+                   result["physics_only_analytic_sphere_hfield_steps_per_s"].get<double>(),
+                   result["analytic_over_mujoco"].get<double>());
+    }
   }
 }
 
@@ -111,6 +139,8 @@ void AddBenchEnvCommand(CLI::App& bench) {
   cmd->add_option("--seconds", o->seconds, "measuring time")->capture_default_str();
   cmd->add_option("--round-steps", o->round_steps, "steps per alternating round")
       ->capture_default_str();
+  cmd->add_flag("--analytic-ab", o->analytic_ab,
+                "also time physics with the other sphere-heightfield collision, alternating");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o]() { RunBenchEnv(*o); });
 }

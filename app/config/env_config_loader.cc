@@ -10,6 +10,7 @@ void ReadSim(ConfigReader r, SimConfig* c) {
   r.Get("ls_iterations", &c->ls_iterations, 1, 1000);
   r.GetChoice("solver", &c->solver, {"newton", "cg", "pgs"});
   r.GetChoice("cone", &c->cone, {"pyramidal", "elliptic"});
+  r.Get("analytic_sphere_hfield", &c->analytic_sphere_hfield);
   r.Finish();
 }
 

@@ -16,6 +16,7 @@ sim:
   ls_iterations: 10
   solver: newton
   cone: pyramidal
+  analytic_sphere_hfield: false   # closed-form foot contacts on heightfields (bench env --analytic-ab)
 
 terrain:
   mode: curriculum
