@@ -2,7 +2,7 @@
 # Sets up (packages + build), then the main job on its default config: train a blind walking
 # policy on flat ground (configs/train/flat.yaml, ~10 minutes on 2 cores), evaluate it, render a
 # video and plot the training curves. Then the shipped policies, which took longer to train than
-# a demo has: the flat walker on the plane and the terrain walker on stairs, evaluated and
+# a demo has: the flat walker on the plane and the terrain walker on a slope, evaluated and
 # rendered, so a newcomer sees a robot walk and climb. Extra arguments go to `hmloco train`
 # (e.g. --set ppo.max_iterations=1800 for the full flat recipe: walking, ~40 minutes here).
 set -euo pipefail
@@ -21,13 +21,14 @@ shipped="$run_dir/shipped"
 build/hmloco eval --checkpoint assets/policies/flat_walk.h5 --episodes 20 --out "$shipped/flat_walk"
 build/hmloco render --checkpoint assets/policies/flat_walk.h5 --out "$shipped/flat_walk.mp4" \
   --seconds 10 --strip "$shipped/flat_walk_strip.png"
-# Stairs up with 10 cm risers on a one-tile map (renders fast).
-stairs=(--set terrain.types=[stairs_up] --set terrain.num_levels=1 --set terrain.step_min=0.10
-        --set terrain.step_max=0.10 --set terrain.curriculum=false)
+# A pyramid slope rising 0.3 on a one-tile map (renders fast), where the terrain walker climbs
+# (5 % falls; on 15 cm stairs it still falls, docs/results.md).
+slope=(--set terrain.types=[slope_up] --set terrain.num_levels=1 --set terrain.slope_rise_min=0.3
+       --set terrain.slope_rise_max=0.3 --set terrain.curriculum=false)
 build/hmloco eval --checkpoint assets/policies/terrain_walk.h5 --episodes 20 \
-  --out "$shipped/terrain_walk_stairs10" "${stairs[@]}"
+  --out "$shipped/terrain_walk_slope" "${slope[@]}"
 build/hmloco render --checkpoint assets/policies/terrain_walk.h5 --out "$shipped/terrain_walk.mp4" \
-  --seconds 10 --strip "$shipped/terrain_walk_strip.png" "${stairs[@]}"
+  --seconds 10 --strip "$shipped/terrain_walk_strip.png" "${slope[@]}"
 echo
 echo "Everything is in $run_dir:"
 ls -1 "$run_dir"
