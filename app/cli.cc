@@ -14,7 +14,7 @@ namespace hmloco::app {
 namespace {
 
 // OpenMP's default spin-waiting collapses a synchronous step loop when the host gives fewer
-// cores than threads (DESIGN.md: 31k -> 1k steps/s). libgomp reads OMP_WAIT_POLICY when it is
+// cores than threads (docs/design.md: 31k -> 1k steps/s). libgomp reads OMP_WAIT_POLICY when it is
 // loaded, before main, so set it and re-execute once if the user did not choose a policy.
 void EnsurePassiveOpenMpWait(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;

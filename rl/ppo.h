@@ -16,7 +16,7 @@
 
 namespace hmloco::rl {
 
-// Defaults of DESIGN.md (rsl_rl). YAML keys are `ppo.<field>`.
+// Defaults of docs/design.md (rsl_rl). YAML keys are `ppo.<field>`.
 struct PpoConfig {
   double clip_param = 0.2;  // ratio clip, also the value clip
   int num_learning_epochs = 5;

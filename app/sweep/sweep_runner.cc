@@ -211,20 +211,20 @@ std::string DescribeRun(const SweepSpec& spec, const SweepRun& run, const SweepO
 
 int RunSweep(const SweepSpec& spec, const SweepOptions& o) {
   fs::create_directories(o.out);
-  std::vector<const SweepRun*> todo;
+  std::vector<const SweepRun*> pending;
   for (const SweepRun& run : spec.runs) {
     if (Finished(fs::path(o.out) / run.name)) {
       spdlog::info("sweep: {} finished before, skipped", run.name);
     } else {
-      todo.push_back(&run);
+      pending.push_back(&run);
     }
   }
-  spdlog::info("sweep: {} runs, {} to do, {} at a time", spec.runs.size(), todo.size(), o.jobs);
+  spdlog::info("sweep: {} runs, {} to do, {} at a time", spec.runs.size(), pending.size(), o.jobs);
   std::atomic<size_t> next{0};
   std::vector<std::thread> workers;
   for (int j = 0; j < std::max(1, o.jobs); ++j) {
     workers.emplace_back([&] {
-      for (size_t i = next++; i < todo.size(); i = next++) RunOne(spec, *todo[i], o);
+      for (size_t i = next++; i < pending.size(); i = next++) RunOne(spec, *pending[i], o);
     });
   }
   for (std::thread& w : workers) w.join();

@@ -1,4 +1,4 @@
-# EDS training (DESIGN.md, Perception), both stages; fields and meanings:
+# EDS training (docs/design.md, Perception), both stages; fields and meanings:
 # perception/eds/training/training_config.h. Image sizes, the heightmap grid and the
 # normalization (state mean/std, height offset/scale) come from the dataset.
 #   hmloco pretrain-ae --modality depth --dataset ds.h5      stage 1, section autoencoder:

@@ -18,7 +18,7 @@ namespace hmloco {
 
 struct RenderConfig {
   int width = 640, height = 480;  // at most the model's <visual><global offwidth offheight>
-  // Effects cost ~3x in llvmpipe (DESIGN.md); depth-only users turn them off.
+  // Effects cost ~3x in llvmpipe (docs/design.md); depth-only users turn them off.
   bool shadows = true, reflections = true, skybox = true;
   // Geom groups drawn, bit g = group g. MuJoCo's default is groups 0-2: the terrain (0) and the
   // G1's visual geoms (1), not its collision geoms (3).

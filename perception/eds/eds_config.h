@@ -1,4 +1,4 @@
-// Architecture and normalization of the EDS (DESIGN.md, Perception): per-modality CNN encoders
+// Architecture and normalization of the EDS (docs/design.md, Perception): per-modality CNN encoders
 // (4 stride-2 3x3 convolutions -> flatten -> FC -> latent), and the recurrent reconstructor
 // (latents + robot state + previous heightmap -> Linear + LayerNorm -> stacked GRU -> 2 FC ->
 // heightmap). Everything a model file needs to be rebuilt is here and is written as HDF5

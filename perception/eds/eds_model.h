@@ -1,4 +1,4 @@
-// The EDS heightmap reconstructor (DESIGN.md, Perception) for training and inference.
+// The EDS heightmap reconstructor (docs/design.md, Perception) for training and inference.
 //
 //   frames -> PreprocessImages -> ConvEncoder per used modality -> latents (latent_total)
 //   [latents; (state - mean) / std; previous prediction (normalized)]   (fusion_input_dim)

@@ -1,4 +1,4 @@
-// The G1-like robot model (assets/g1/g1.xml) against the documented joint table (DESIGN.md,
+// The G1-like robot model (assets/g1/g1.xml) against the documented joint table (docs/design.md,
 // docs/robot.md): names and order, ranges, torque limits, masses, default pose, collision
 // filter, sensor mounts, and standing under PD control on flat ground.
 #include <gtest/gtest.h>

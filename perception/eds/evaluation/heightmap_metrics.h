@@ -1,4 +1,4 @@
-// Error statistics of predicted against ground-truth heightmaps (DESIGN.md, Perception: MAE and
+// Error statistics of predicted against ground-truth heightmaps (docs/design.md, Perception: MAE and
 // also RMSE, P95, per-terrain-type MAE, a per-cell error map and edge-band MAE), accumulated one
 // frame at a time so `eval-eds` and the trainer's validation pass share one definition.
 //

@@ -1,4 +1,4 @@
-// Stage 1 of the EDS (DESIGN.md, Perception): one modality's symmetric convolutional
+// Stage 1 of the EDS (docs/design.md, Perception): one modality's symmetric convolutional
 // autoencoder (conv_autoencoder.h) trained to reconstruct the clean frame from a corrupted one
 // (image_corruption.h) with MSE in the network's normalized units (PreprocessImages), AdamW,
 // gradient clipping and ReduceLrOnPlateau on the validation loss.

@@ -1,4 +1,4 @@
-// The edge-aware term of the stage-2 loss (eds.loss.edge_weight; DESIGN.md "Beyond the paper":
+// The edge-aware term of the stage-2 loss (eds.loss.edge_weight; docs/design.md "Beyond the paper":
 // the pixel-wise MSE smooths stair edges). Chosen variant: L1 on the grid's finite differences,
 //   E = mean over samples and neighbour pairs of |(p_a - p_b) - (t_a - t_b)|,
 // pairs = x neighbours (ix, ix+1) and y neighbours (iy, iy+1) of the nx x ny grid (index

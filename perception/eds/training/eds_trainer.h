@@ -1,4 +1,4 @@
-// Stage 2 of the EDS (DESIGN.md, Perception): the recurrent reconstructor of EdsModel trained
+// Stage 2 of the EDS (docs/design.md, Perception): the recurrent reconstructor of EdsModel trained
 // with BPTT on windows of seq_len consecutive frames sampled within train episodes
 // (SequenceSampler), against the ground-truth heightmap (loss: edge_loss.h HeightmapLoss), with
 // AdamW, gradient clipping and ReduceLrOnPlateau on the validation loss; the best model (by

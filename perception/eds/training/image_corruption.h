@@ -1,4 +1,4 @@
-// Stage-1 input corruption (DESIGN.md, Perception: the paper pretrains its autoencoders on
+// Stage-1 input corruption (docs/design.md, Perception: the paper pretrains its autoencoders on
 // inputs with 1 cm Gaussian noise and random occlusion masks up to 3 % of the image). Applied to
 // raw frames in metres, before PreprocessImages, so the noise std is in metres whatever the
 // downsampling; the clean frame stays the reconstruction target.

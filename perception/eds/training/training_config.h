@@ -12,7 +12,7 @@
 
 namespace hmloco::eds {
 
-// Input corruption of stage 1 (DESIGN.md: 1 cm Gaussian noise, occlusions up to 3 % of the
+// Input corruption of stage 1 (docs/design.md: 1 cm Gaussian noise, occlusions up to 3 % of the
 // image): Gaussian noise on channel 0 (metres), then 1..max_rects rectangles zeroed (every
 // channel) covering together at most max_share of the image.
 struct CorruptionConfig {
