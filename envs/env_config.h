@@ -74,6 +74,9 @@ struct TerrainConfig {
   // Curriculum.
   bool curriculum = true;
   int max_init_level = 2;          // initial levels drawn from 0..max_init_level
+  // Envs per type in these integer ratios, one entry per type (Isaac Lab's sub-terrain
+  // proportions); empty: every type the same share.
+  std::vector<int> type_shares;
 };
 
 struct HeightmapNoiseConfig {

@@ -1,6 +1,7 @@
 #include "rl/warm_start.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -43,10 +44,32 @@ std::vector<Slice> ReadSlices(const CheckpointContract& contract, const std::str
   return slices;
 }
 
-// For every target column, the source column it takes its weights from (-1: starts at zero).
-std::vector<int> MapColumns(const std::vector<Slice>& source, const std::vector<Slice>& target,
-                            int target_dim, WarmStartGroupReport* report) {
-  std::vector<int> from(target_dim, -1);
+// The group's per-term scales ("obs.<group>.terms" / "term_scale"), empty when not recorded.
+std::map<std::string, double> ReadTermScales(const CheckpointContract& contract,
+                                             const std::string& group) {
+  const std::string prefix = "obs." + group + ".";
+  std::map<std::string, double> scales;
+  if (!contract.Has(prefix + "terms") || !contract.Has(prefix + "term_scale")) return scales;
+  const auto& terms = contract.GetStrings(prefix + "terms");
+  const auto& scale = contract.GetVector(prefix + "term_scale");
+  for (size_t i = 0; i < terms.size() && i < scale.size(); ++i) scales[terms[i]] = scale[i];
+  return scales;
+}
+
+// How a target column is initialised: from source column `from` (-1: zero) times `factor`.
+struct ColumnMap {
+  std::vector<int> from;
+  std::vector<double> factor;
+};
+
+// For every target column, the source column it takes its weights from. A term whose scale
+// differs (value = clip(raw + noise) * scale, so the input is raw * scale) gets its weights
+// times source_scale / target_scale: the product weight * input, hence the policy, is unchanged.
+ColumnMap MapColumns(const std::vector<Slice>& source, const std::vector<Slice>& target,
+                     const std::map<std::string, double>& source_scales,
+                     const std::map<std::string, double>& target_scales, int target_dim,
+                     WarmStartGroupReport* report) {
+  ColumnMap map{std::vector<int>(target_dim, -1), std::vector<double>(target_dim, 1.0)};
   for (const Slice& t : target) {
     const Slice* match = nullptr;
     for (const Slice& s : source) {
@@ -57,9 +80,32 @@ std::vector<int> MapColumns(const std::vector<Slice>& source, const std::vector<
       continue;
     }
     report->copied.push_back(t.name);
-    for (int k = 0; k < t.size; ++k) from[t.offset + k] = match->offset + k;
+    double factor = 1.0;
+    const auto s_scale = source_scales.find(t.name), t_scale = target_scales.find(t.name);
+    if (s_scale != source_scales.end() && t_scale != target_scales.end() &&
+        s_scale->second != t_scale->second && t_scale->second != 0.0) {
+      factor = s_scale->second / t_scale->second;
+      report->rescaled.push_back({t.name, factor});
+    }
+    for (int k = 0; k < t.size; ++k) {
+      map.from[t.offset + k] = match->offset + k;
+      map.factor[t.offset + k] = factor;
+    }
   }
-  return from;
+  return map;
+}
+
+// The factor on target column j's weights. Without a normalizer it is the scale ratio. With one,
+// the mapped statistics (mean / r, var / r^2 for inputs r = 1 / factor times the old) absorb the
+// scale except for its epsilon: (x - m) / sqrt(v + eps) becomes r (x - m) / sqrt(r^2 v + eps), so
+// the weights take sqrt(r^2 v + eps) / (r sqrt(v + eps)) (1 when r = 1), exact up to its clip.
+double WeightFactor(const ColumnMap& map, int j, const ObservationNormalizer* source_normalizer) {
+  if (!source_normalizer) return map.factor[j];
+  if (map.factor[j] == 1.0) return 1.0;
+  const double r = 1.0 / map.factor[j];
+  const double v = source_normalizer->var()[map.from[j]];
+  const double eps = source_normalizer->epsilon();
+  return std::sqrt(r * r * v + eps) / (r * std::sqrt(v + eps));
 }
 
 void CheckLayout(const std::vector<Slice>& slices, int dim, const std::string& group,
@@ -79,7 +125,7 @@ void CheckLayout(const std::vector<Slice>& slices, int dim, const std::string& g
 }
 
 void MapNormalizer(const ObservationNormalizer* source, ObservationNormalizer* target,
-                   const std::vector<int>& from, const std::string& group,
+                   const ColumnMap& map, const std::string& group,
                    const std::string& path, const std::string& target_description) {
   if (!source && !target) return;
   if (!source || !target) {
@@ -91,9 +137,11 @@ void MapNormalizer(const ObservationNormalizer* source, ObservationNormalizer* t
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(target->dim());
   Eigen::VectorXd var = Eigen::VectorXd::Ones(target->dim());
   for (int j = 0; j < target->dim(); ++j) {
-    if (from[j] < 0) continue;
-    mean[j] = source->mean()[from[j]];
-    var[j] = source->var()[from[j]];
+    if (map.from[j] < 0) continue;
+    // The input is scaled by 1 / factor: its mean too, its variance by the square.
+    const double input_scale = 1.0 / map.factor[j];
+    mean[j] = source->mean()[map.from[j]] * input_scale;
+    var[j] = source->var()[map.from[j]] * input_scale * input_scale;
   }
   target->SetState(mean, var, source->count());
 }
@@ -110,6 +158,9 @@ std::string WarmStartReport::Summary() const {
     };
     text += (text.empty() ? "" : "\n") + g.group + ": copied " + join(g.copied) +
             "; zero-initialised " + join(g.zeroed);
+    for (const auto& [name, factor] : g.rescaled) {
+      text += "; " + name + " weights x" + std::to_string(factor) + " (its scale changed)";
+    }
   }
   return text;
 }
@@ -143,7 +194,7 @@ WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract
 
   WarmStartReport report;
   report.source = path;
-  std::map<std::string, std::vector<int>> first_layer_columns;  // param name -> column map
+  std::map<std::string, ColumnMap> first_layer_columns;  // param name -> column map
   for (const auto& [group, param, dim_source, dim_target] :
        {std::tuple{std::string("policy"), std::string("actor.0.weight"), source->actor_obs_dim(),
                    target->actor_obs_dim()},
@@ -153,8 +204,10 @@ WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract
     const std::vector<Slice> to_slices = ReadSlices(target_contract, group, target_description);
     CheckLayout(from_slices, dim_source, group, path);
     CheckLayout(to_slices, dim_target, group, target_description);
-    WarmStartGroupReport g{group, {}, {}};
-    first_layer_columns[param] = MapColumns(from_slices, to_slices, dim_target, &g);
+    WarmStartGroupReport g{group, {}, {}, {}};
+    first_layer_columns[param] =
+        MapColumns(from_slices, to_slices, ReadTermScales(source_contract, group),
+                   ReadTermScales(target_contract, group), dim_target, &g);
     report.groups.push_back(std::move(g));
   }
 
@@ -176,8 +229,13 @@ WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract
                                  " in the new policy (policy.*_hidden_dims must match)");
       }
       to.setZero();
+      const ColumnMap& map = columns->second;
+      const ObservationNormalizer* normalizer = p.name == "actor.0.weight"
+                                                    ? source->actor_normalizer()
+                                                    : source->critic_normalizer();
       for (int j = 0; j < to.cols(); ++j) {
-        if (columns->second[j] >= 0) to.col(j) = from.col(columns->second[j]);
+        if (map.from[j] < 0) continue;
+        to.col(j) = from.col(map.from[j]) * float(WeightFactor(map, j, normalizer));
       }
       continue;
     }

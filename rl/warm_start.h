@@ -6,6 +6,9 @@
 //     both with the same name and size; columns of new slices (or of a slice whose size changed)
 //     start at zero, so at iteration 0 the new policy acts exactly as the old one on the same
 //     state whatever the new inputs hold;
+//   - a copied term whose scale differs ("obs.<group>.term_scale") gets its columns times
+//     source_scale / target_scale, so the product weight * input stays the same (with a
+//     normalizer its mean and variance take the scale, the weights only its epsilon's share);
 //   - every other tensor (deeper layers, biases, log_std) is copied when its name and shape
 //     match; a hidden size or action size that differs is an error naming both files;
 //   - normalizer statistics follow the same column mapping (new columns: mean 0, var 1).
@@ -13,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "policy/actor_critic.h"
@@ -25,6 +29,7 @@ struct WarmStartGroupReport {
   std::string group;                // "policy" (the actor) or "critic"
   std::vector<std::string> copied;  // slices whose columns came from the file
   std::vector<std::string> zeroed;  // slices that start at zero
+  std::vector<std::pair<std::string, double>> rescaled;  // copied slices, weight factor
 };
 
 struct WarmStartReport {

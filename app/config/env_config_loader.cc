@@ -60,6 +60,7 @@ void ReadTerrain(ConfigReader r, TerrainConfig* c) {
   r.Get("platform", &c->platform, 0.0, 100.0);
   r.Get("curriculum", &c->curriculum);
   r.Get("max_init_level", &c->max_init_level, 0, 100);
+  r.Get("type_shares", &c->type_shares);
   r.Finish();
 }
 

@@ -1,6 +1,7 @@
 #include "envs/mdp/terrain_curriculum.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace hmloco {
 
@@ -14,7 +15,26 @@ TerrainCurriculum::TerrainCurriculum(const TerrainMap& terrain, const TerrainCon
   if (config.max_init_level < 0) {
     throw ConfigError("terrain.max_init_level", "must be >= 0");
   }
-  for (int i = 0; i < num_envs; ++i) columns_[i] = i % std::max(1, terrain.num_types());
+  const int num_types = std::max(1, terrain.num_types());
+  std::vector<int> shares = config.type_shares;
+  if (static_cast<int>(shares.size()) != num_types) shares.assign(num_types, 1);
+  const double total = std::accumulate(shares.begin(), shares.end(), 0.0);
+  // Env i goes to the column furthest below its quota share * (i + 1) / total (the lowest
+  // column on ties), which interleaves the types; equal shares give column i % num_types.
+  std::vector<int> count(num_types, 0);
+  for (int i = 0; i < num_envs; ++i) {
+    int best = 0;
+    double best_deficit = -1e300;
+    for (int c = 0; c < num_types; ++c) {
+      const double deficit = shares[c] * (i + 1) / total - count[c];
+      if (shares[c] > 0 && deficit > best_deficit + 1e-12) {
+        best = c;
+        best_deficit = deficit;
+      }
+    }
+    columns_[i] = best;
+    ++count[best];
+  }
 }
 
 void TerrainCurriculum::Init(int env, Rng* rng) {

@@ -79,6 +79,21 @@ void Validate(const TerrainConfig& c) {
     throw ConfigError("terrain.max_init_level",
                       "must be >= 0, got " + std::to_string(c.max_init_level));
   }
+  if (!c.type_shares.empty()) {
+    if (c.type_shares.size() != c.types.size()) {
+      throw ConfigError("terrain.type_shares",
+                        "has " + std::to_string(c.type_shares.size()) + " entries for " +
+                            std::to_string(c.types.size()) + " terrain.types");
+    }
+    int total = 0;
+    for (int share : c.type_shares) {
+      if (share < 0) {
+        throw ConfigError("terrain.type_shares", "must be >= 0, got " + std::to_string(share));
+      }
+      total += share;
+    }
+    if (total == 0) throw ConfigError("terrain.type_shares", "are all zero");
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "envs/mdp/command_sampler.h"
 #include "envs/mdp/terrain_curriculum.h"
@@ -166,6 +167,37 @@ TEST(TerrainCurriculum, InitialLevelsAndColumns) {
   }
   EXPECT_EQ(seen, (std::set<int>{0, 1, 2}));
   for (int env = 0; env < 9; ++env) EXPECT_EQ(cur.column(env), env % 3);
+}
+
+TEST(TerrainCurriculum, TypeSharesSplitTheEnvsInTheirRatiosInterleaved) {
+  TerrainConfig c = Grid(3);
+  c.type_shares = {1, 0, 3};
+  const TerrainMap terrain(c);
+  TerrainCurriculum cur(terrain, c, 8);
+  std::vector<int> columns;
+  for (int env = 0; env < 8; ++env) columns.push_back(cur.column(env));
+  // 2 of 8 envs on flat, none on rough, 6 on stairs, never more than one quota ahead.
+  EXPECT_EQ(columns, (std::vector<int>{2, 0, 2, 2, 2, 0, 2, 2}));
+  EXPECT_EQ(cur.MeanLevel(1), 0.0);  // no env on the zero-share column
+
+  c.type_shares = {1, 1, 1};  // equal shares: the round robin of no shares
+  const TerrainMap equal_terrain(c);
+  TerrainCurriculum equal(equal_terrain, c, 7);
+  for (int env = 0; env < 7; ++env) EXPECT_EQ(equal.column(env), env % 3);
+}
+
+TEST(TerrainCurriculum, TypeSharesThatDoNotFitTheTypesAreConfigErrors) {
+  for (const std::vector<int>& shares :
+       {std::vector<int>{1, 2}, std::vector<int>{1, -1, 2}, std::vector<int>{0, 0, 0}}) {
+    TerrainConfig c = Grid(3);
+    c.type_shares = shares;
+    try {
+      const TerrainMap terrain(c);
+      ADD_FAILURE() << "accepted " << shares.size() << " shares";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("terrain.type_shares"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(TerrainCurriculum, PromoteDemotePastTheTop) {

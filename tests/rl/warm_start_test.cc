@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <random>
 
 namespace hmloco::rl {
@@ -47,6 +49,19 @@ CheckpointContract Contract(const std::vector<Slice>& actor, const std::vector<S
   AddGroup("policy", actor, &c);
   AddGroup("critic", critic, &c);
   return c;
+}
+
+// Records per-term scales as MakePolicyContract does ("obs.<group>.terms" / "term_scale").
+void AddScales(const std::string& group, const std::vector<Slice>& slices,
+               const std::map<std::string, double>& scales, CheckpointContract* c) {
+  std::vector<std::string> terms;
+  std::vector<double> scale;
+  for (const Slice& s : slices) {
+    terms.push_back(s.name);
+    scale.push_back(scales.count(s.name) ? scales.at(s.name) : 1.0);
+  }
+  c->SetStrings("obs." + group + ".terms", terms);
+  c->SetVector("obs." + group + ".term_scale", scale);
 }
 
 // Rows of `to` for the slices it shares with `from` (same name and size) copied from `from`.
@@ -107,6 +122,7 @@ class WarmStartTest : public ::testing::Test {
     const std::string path = Path("source.h5");
     CheckpointInfo info;
     info.contract = Contract(src_actor_, src_critic_, joints);
+    AddScales("policy", src_actor_, src_actor_scales_, &info.contract);
     SaveCheckpoint(path, source, nullptr, info);
     return path;
   }
@@ -115,6 +131,7 @@ class WarmStartTest : public ::testing::Test {
   ActorCriticConfig config_;
   std::vector<Slice> src_actor_ = {{"base_ang_vel", 3}, {"joint_pos", 3}, {"last_action", 3}};
   std::vector<Slice> src_critic_ = {{"base_lin_vel", 3}, {"joint_pos", 3}};
+  std::map<std::string, double> src_actor_scales_ = {{"joint_pos", 0.5}};
   // New terms in the middle and at the end; joint_pos changes position.
   std::vector<Slice> dst_actor_ = {
       {"base_ang_vel", 3}, {"heightmap", 6}, {"joint_pos", 3}, {"last_action", 3}};
@@ -160,6 +177,40 @@ TEST_F(WarmStartTest, NewPolicyActsAndValuesExactlyAsTheOldOneWhateverTheNewInpu
       EXPECT_EQ(target.actor_normalizer()->mean()[3], 0.0);
       EXPECT_EQ(target.actor_normalizer()->var()[8], 1.0);
     }
+  }
+}
+
+TEST_F(WarmStartTest, TermWithAnotherScaleActsAsBefore) {
+  // joint_pos observed at scale 0.5 in the file and at 2.0 in the new policy: the new inputs are
+  // 4x the old ones, the weights (or, with a normalizer, its statistics) take the factor 1/4.
+  for (bool normalize : {false, true}) {
+    SCOPED_TRACE(normalize ? "with normalizers" : "without normalizers");
+    config_.actor_obs_normalization = config_.critic_obs_normalization = normalize;
+    const std::string path = SaveSource(config_);
+    std::unique_ptr<ActorCritic> source = LoadPolicy(path);
+    CheckpointContract contract = Contract(src_actor_, src_critic_);
+    AddScales("policy", src_actor_, {{"joint_pos", 2.0}}, &contract);
+    ActorCritic target(Dim(src_actor_), Dim(src_critic_), 3, config_, 3);
+    const WarmStartReport report = InitFromPolicy(path, contract, "target.yaml", &target);
+    ASSERT_EQ(report.groups[0].rescaled.size(), 1u);
+    EXPECT_EQ(report.groups[0].rescaled[0].first, "joint_pos");
+    EXPECT_DOUBLE_EQ(report.groups[0].rescaled[0].second, 0.25);
+    EXPECT_NE(report.Summary().find("joint_pos weights x0.25"), std::string::npos)
+        << report.Summary();
+    EXPECT_TRUE(report.groups[1].rescaled.empty());  // the critic records no scales
+
+    const Eigen::MatrixXf old_obs = Eigen::MatrixXf::Random(Dim(src_actor_), 5) * 4.f;
+    Eigen::MatrixXf new_obs = old_obs;
+    new_obs.middleRows(3, 3) *= 4.f;  // joint_pos: raw * 2.0 instead of raw * 0.5
+    // Equal to float round-off relative to the outputs (the rescaled normalizer divides by a
+    // square root of another variance).
+    const Eigen::MatrixXf old_actions = source->ActInference(old_obs);
+    const float magnitude = std::max(1.f, old_actions.cwiseAbs().maxCoeff());
+    EXPECT_LT((target.ActInference(new_obs) - old_actions).cwiseAbs().maxCoeff(),
+              1e-5f * magnitude);
+    // Unscaled inputs give another action: the check above can fail.
+    EXPECT_GT((target.ActInference(old_obs) - old_actions).cwiseAbs().maxCoeff(),
+              1e-3f * magnitude);
   }
 }
 
