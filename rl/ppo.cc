@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "envs/env_config.h"
 #include "policy/gaussian.h"
@@ -125,6 +126,23 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
   return stats;
 }
 
+void RequireFiniteLosses(const MinibatchStats& stats) {
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"surrogate loss", stats.surrogate_loss},
+        {"value loss", stats.value_loss},
+        {"entropy", stats.entropy},
+        {"KL", stats.kl},
+        {"extension loss", stats.extension_loss},
+        {"gradient norm", stats.grad_norm}}) {
+    if (std::isfinite(value)) continue;
+    throw std::runtime_error(
+        std::string("PPO update: the ") + name + " is " + std::to_string(value) +
+        " (non-finite); the parameters were left as they were. Look for non-finite observations "
+        "or rewards in the rollout (a diverging simulation, a reward term's parameter) or a "
+        "learning rate too large for the loaded policy");
+  }
+}
+
 MinibatchStats Ppo::UpdateMinibatch(const Minibatch& original, const Eigen::MatrixXf& old_log_std) {
   ActorCritic& ac = *actor_critic_;
   const float clip = static_cast<float>(config_.clip_param);
@@ -158,6 +176,8 @@ MinibatchStats Ppo::UpdateMinibatch(const Minibatch& original, const Eigen::Matr
   ac.Backward(grad_log_prob_, grad_values_, -config_.entropy_coef);
   if (extension_) stats.extension_loss = extension_->AccumulateGradients(ac, original);
   stats.grad_norm = nn::ClipGradNorm(params_, config_.max_grad_norm);
+  // Stop before a non-finite step reaches the parameters (and every later checkpoint).
+  RequireFiniteLosses(stats);
   optimizer_->Step();
   return stats;
 }

@@ -68,6 +68,9 @@ struct MinibatchStats {
   double extension_loss = 0.0;
 };
 
+// Throws std::runtime_error naming the first non-finite loss, KL or gradient norm of a step.
+void RequireFiniteLosses(const MinibatchStats& stats);
+
 class Ppo {
  public:
   // The actor-critic must outlive the Ppo; the optimizer holds its parameters.

@@ -1,5 +1,6 @@
 #include "policy/nn/hdf5_io.h"
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -82,11 +83,29 @@ H5::DataSet OpenFloatDataset(const H5::Group& group, const std::string& name,
   return dataset;
 }
 
+// A NaN or Inf in a model file (a corrupted file, or a training that diverged) would otherwise
+// load silently and surface as NaN actions or losses far from its cause.
+template <typename T>
+void RequireFinite(const T* values, hsize_t count, hsize_t cols, const std::string& source,
+                   const std::string& path) {
+  for (hsize_t k = 0; k < count; ++k) {
+    if (std::isfinite(values[k])) continue;
+    const std::string where = cols > 0 ? "(" + std::to_string(k / cols) + ", " +
+                                             std::to_string(k % cols) + ")"
+                                       : "[" + std::to_string(k) + "]";
+    Fail(source, "dataset '" + path + "' holds a non-finite value (" +
+                     std::to_string(values[k]) + ") at " + where);
+  }
+}
+
 template <typename T>
 Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadRowMajor(const H5::DataSet& dataset,
-                                                              hsize_t rows, hsize_t cols) {
+                                                              hsize_t rows, hsize_t cols,
+                                                              const std::string& source,
+                                                              const std::string& path) {
   Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major(rows, cols);
   if (row_major.size() > 0) dataset.read(row_major.data(), MemType<T>());
+  RequireFinite(row_major.data(), rows * cols, cols, source, path);
   return row_major;
 }
 
@@ -133,7 +152,7 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadMatrix(const H5::Group& gro
     Fail(source, "dataset '" + ObjectPath(group, name) + "' has shape " + ShapeText(dims) +
                      ", expected a 2-D matrix");
   }
-  return ReadRowMajor<T>(dataset, dims[0], dims[1]);
+  return ReadRowMajor<T>(dataset, dims[0], dims[1], source, ObjectPath(group, name));
 }
 
 template <typename T>
@@ -147,6 +166,7 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> ReadVector(const H5::Group& group, const std
   }
   Eigen::Matrix<T, Eigen::Dynamic, 1> v(dims[0]);
   if (v.size() > 0) dataset.read(v.data(), MemType<T>());
+  RequireFinite(v.data(), dims[0], 0, source, ObjectPath(group, name));
   return v;
 }
 
@@ -169,7 +189,7 @@ void ReadMatrixInto(const H5::Group& group, const std::string& name, const std::
     Fail(source, "dataset '" + ObjectPath(group, name) + "' has shape " + ShapeText(dims) +
                      ", expected " + ShapeText(expected));
   }
-  *dst = ReadRowMajor<Scalar>(dataset, dims[0], dims[1]);
+  *dst = ReadRowMajor<Scalar>(dataset, dims[0], dims[1], source, ObjectPath(group, name));
 }
 
 void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors) {

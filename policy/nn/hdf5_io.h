@@ -11,7 +11,8 @@
 // read, so both builds read both.
 //
 // Read errors throw std::runtime_error naming `source` (the file name, passed by the caller),
-// the dataset path and, for shapes, the expected and found shape.
+// the dataset path and, for shapes, the expected and found shape. Every float read is checked:
+// a NaN or Inf is an error naming the dataset and the element.
 #pragma once
 
 #include <H5Cpp.h>

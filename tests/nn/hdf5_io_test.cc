@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -106,6 +108,37 @@ TEST_F(Hdf5IoTest, WrongShapeNamesFileDatasetAndShapes) {
   EXPECT_TRUE(Contains(error, "(8, 4)")) << error;  // found
   EXPECT_TRUE(Contains(error, "expected (6, 4)")) << error;
   EXPECT_EQ(other.linear_layers()[0]->weight(), before);  // nothing half-loaded
+}
+
+TEST_F(Hdf5IoTest, NonFiniteValuesAreErrorsNamingTheDatasetAndElement) {
+  std::mt19937_64 rng(8);
+  Mlp saved(4, {8}, 2, "elu", rng), other(4, {8}, 2, "elu", rng);
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    Save(saved);
+    {
+      H5::H5File file(path_, H5F_ACC_RDWR);
+      H5::Group actor = file.openGroup("actor");
+      Eigen::MatrixXd w = ReadMatrix<double>(actor, "0.weight", path_);
+      w(2, 3) = bad;
+      WriteMatrix(actor, "0.weight", w);
+    }
+    const Matrix before = other.linear_layers()[0]->weight();
+    const std::string error = Load(other);
+    EXPECT_TRUE(Contains(error, path_)) << error;
+    EXPECT_TRUE(Contains(error, "'/actor/0.weight' holds a non-finite value")) << error;
+    EXPECT_TRUE(Contains(error, "at (2, 3)")) << error;
+    EXPECT_EQ(other.linear_layers()[0]->weight(), before);  // nothing half-loaded
+  }
+  H5::H5File file(path_, H5F_ACC_TRUNC);
+  H5::Group root = file.openGroup("/");
+  WriteVector(root, "v", Eigen::VectorXd::Constant(3, std::nan("")));
+  try {
+    ReadVector<double>(root, "v", path_);
+    ADD_FAILURE() << "a NaN vector was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), "'/v' holds a non-finite value")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "at [0]")) << e.what();
+  }
 }
 
 TEST_F(Hdf5IoTest, MissingAndExtraDatasetsAreErrors) {
