@@ -14,6 +14,7 @@
 #include "app/plot/image_grid.h"
 #include "app/plot/line_chart.h"
 #include "app/plot/metrics_csv.h"
+#include "app/plot/run_comparison.h"
 #include "app/plot/ticks.h"
 #include "app/plot/training_figures.h"
 
@@ -432,6 +433,48 @@ TEST(TrainingFigures, WritesTrainingAndRewardPngsFromASyntheticRun) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find((dir / "plots" / "metrics.csv").string()),
               std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RunComparison, OneCurvePerRunPerSharedMetricAndPerTerrainType) {
+  const fs::path dir = TempDir("compare");
+  // Run a: 3 rows with two terrain types; run b (a bare CSV file): 2 rows, one type, no errors.
+  fs::create_directories(dir / "stage_a");
+  WriteFile(dir / "stage_a" / "metrics.csv",
+            "iteration,env_steps,elapsed_s,mean_reward,error/lin_vel,level/stairs_up,level/flat\n"
+            "1,100,1.5,1,0.5,0,1\n2,200,3.0,2,0.4,1,2\n3,300,4.5,3,0.3,1,3\n");
+  WriteFile(dir / "b.csv",
+            "iteration,env_steps,elapsed_s,mean_reward,level/stairs_up\n1,50,1,5,2\n2,100,2,6,3\n");
+  std::vector<ComparedRun> runs = {ReadComparedRun((dir / "stage_a").string()),
+                                   ReadComparedRun((dir / "b.csv").string())};
+  EXPECT_EQ(runs[0].label, "stage_a");
+  EXPECT_EQ(runs[1].label, "b");
+  const std::vector<Panel> panels = ComparisonPanels(runs, "env_steps");
+  std::vector<std::string> titles;
+  for (const Panel& p : panels) titles.push_back(p.title + ":" + std::to_string(p.series.size()));
+  EXPECT_EQ(titles, (std::vector<std::string>{"mean reward:2", "linear velocity error:1",
+                                              "level: stairs_up:2", "level: flat:1"}));
+  EXPECT_EQ(panels[0].series[1].name, "b");
+  EXPECT_EQ(panels[0].series[1].x, (std::vector<double>{50, 100}));
+  EXPECT_NE(panels[0].series[0].color, panels[0].series[1].color);
+  EXPECT_EQ(ComparisonPanels(runs, "elapsed_s")[0].series[0].x,
+            (std::vector<double>{1.5, 3.0, 4.5}));
+  EXPECT_THROW(ComparisonPanels(runs, "steps"), std::invalid_argument);
+
+  const std::string png = (dir / "out" / "comparison.png").string();
+  WriteComparisonFigure({(dir / "stage_a").string(), (dir / "b.csv").string()}, {"A", "B"},
+                        "env_steps", png);
+  EXPECT_EQ(ReadPng(png).width, 4 * 560 + 24);
+  EXPECT_THROW(WriteComparisonFigure({(dir / "stage_a").string(), (dir / "b.csv").string()},
+                                     {"only one"}, "env_steps", png),
+               std::invalid_argument);
+  try {
+    ReadComparedRun((dir / "missing").string());
+    ADD_FAILURE() << "no error for a missing run";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "missing" / "metrics.csv").string()),
+              std::string::npos) << e.what();
   }
   fs::remove_all(dir);
 }
