@@ -37,6 +37,12 @@ void ReadPpoConfig(ConfigReader r, rl::PpoConfig* c) {
 
 void ReadRunnerConfig(ConfigReader r, RunnerConfig* c) {
   r.Get("name", &c->name);
+  // The name becomes runs/<name>-<timestamp>: a path separator would put the run elsewhere.
+  if (c->name.empty() || c->name.find('/') != std::string::npos || c->name == "." ||
+      c->name == "..") {
+    r.Fail("name", "'" + c->name + "' must be a non-empty file name without '/' (it names "
+                   "runs/<name>-<timestamp>)");
+  }
   r.Get("save_interval", &c->save_interval, 1, 1000000);
   r.Get("seed", &c->seed, 0);
   r.Get("max_wall_clock_s", &c->max_wall_clock_s, 0.0, 1e9);

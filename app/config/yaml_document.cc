@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 namespace hmloco::app {
@@ -11,6 +12,26 @@ namespace {
 
 std::string Join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
+}
+
+// yaml-cpp keeps both entries of a repeated key and a lookup returns the first: a typo'd copy of
+// a section would silently lose to the original. Repeated keys are errors, with their line.
+void RequireUniqueKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) RequireUniqueKeys(item, path, file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    const std::string child = Join(path, key);
+    if (!seen.insert(key).second) {
+      throw ConfigFileError(file + ": key '" + child + "' appears twice (again on line " +
+                            std::to_string(kv.first.Mark().line + 1) + ")");
+    }
+    RequireUniqueKeys(kv.second, child, file);
+  }
 }
 
 }  // namespace
@@ -23,11 +44,14 @@ YamlDocument YamlDocument::Load(const std::string& path) {
   return doc;
 }
 
+
 YamlDocument YamlDocument::FromString(const std::string& text, const std::string& name) {
   YamlDocument doc;
   doc.main_file_ = name;
   try {
-    doc.Merge(doc.root_, YAML::Load(text), "", name);
+    const YAML::Node node = YAML::Load(text);
+    RequireUniqueKeys(node, "", name);
+    doc.Merge(doc.root_, node, "", name);
   } catch (const YAML::Exception& e) {
     throw ConfigFileError(name + ": " + e.what());
   }
@@ -48,6 +72,7 @@ void YamlDocument::LoadInto(const std::string& path, std::vector<std::string>* s
   }
   if (node.IsNull()) return;
   if (!node.IsMap()) throw ConfigFileError(path + ": the top level must be a mapping");
+  RequireUniqueKeys(node, "", path);
   stack->push_back(canonical);
   if (const YAML::Node defaults = node["defaults"]) {
     if (!defaults.IsSequence()) {

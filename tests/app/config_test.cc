@@ -184,6 +184,10 @@ TEST(ConfigErrors, UnknownKeyWrongTypeOutOfRangeNameFilePathAndValue) {
   const std::string range2 = WriteConfig("range2.yaml", "commands:\n  standing_share: 1.5\n");
   ExpectMentions(LoadError(range2), {"range2.yaml", "commands.standing_share", "'1.5'"});
 
+  // A run name that would put the run outside runs/.
+  const std::string escape = WriteConfig("escape.yaml", "runner:\n  name: ../../x\n");
+  ExpectMentions(LoadError(escape), {"escape.yaml", "runner.name", "../../x", "without '/'"});
+
   // Inside lists: the element's path and the file of the list.
   const std::string term = WriteConfig(
       "obs_term.yaml",
@@ -263,6 +267,12 @@ TEST(ConfigErrors, MissingFileSyntaxErrorAndCycle) {
   ExpectMentions(LoadError(top_list), {"top_list.yaml", "mapping"});
   ExpectMentions(LoadError(RepoPath("tests/data/config_cycle_a.yaml")),
                  {"config_cycle_a.yaml", "cycle"});
+  // A repeated key (yaml-cpp would keep the first silently), at the top and nested.
+  const std::string twice = WriteConfig("twice.yaml", "env:\n  num_envs: 2\nenv:\n  seed: 3\n");
+  ExpectMentions(LoadError(twice), {"twice.yaml", "key 'env' appears twice", "line 3"});
+  const std::string nested =
+      WriteConfig("nested.yaml", "ppo:\n  gamma: 0.9\n  lam: 0.9\n  gamma: 0.99\n");
+  ExpectMentions(LoadError(nested), {"nested.yaml", "key 'ppo.gamma' appears twice", "line 4"});
   // An empty file is a valid, empty config.
   const std::string empty = WriteConfig("empty.yaml", "");
   EXPECT_EQ(LoadAppConfig(empty, {}).env.num_envs, EnvConfig().num_envs);
@@ -290,6 +300,7 @@ std::string Describe(const EnvConfig& c) {
     << t.box_size_min << " " << t.box_size_max << " " << t.platform << " " << t.curriculum << " "
     << t.max_init_level;
   for (const auto& type : t.types) o << " " << type;
+  for (int share : t.type_shares) o << " share " << share;
   const HeightmapConfig& h = c.heightmap;
   o << "\nheightmap " << h.enabled << " " << h.source << " " << h.length << " " << h.width << " "
     << h.resolution << " " << h.offset_x << " " << h.missing_value << " " << h.clip << " "
