@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "envs/heightmap/heightmap_grid.h"
@@ -62,6 +64,9 @@ RecordResult RecordDataset(MotionDriver& driver, const SensorsConfig& sensors,
   p.target_episodes = (config.samples + config.sequence_length - 1) / config.sequence_length;
   p.target_frames = static_cast<int64_t>(p.target_episodes) * config.sequence_length;
   const int num_threads = threads > 0 ? threads : omp_get_max_threads();
+  // A driver whose episodes all end before sequence_length frames (a policy that falls at once)
+  // would otherwise be retried forever.
+  std::vector<int> broken_in_a_row(n, 0);  // (num_envs) sequences cut short since the last whole
   bool stopped = false;
   while (p.episodes < p.target_episodes) {
     if (stop != nullptr && stop->load()) {
@@ -78,6 +83,7 @@ RecordResult RecordDataset(MotionDriver& driver, const SensorsConfig& sensors,
       if (!buffers[e].full()) continue;
       writer->AppendEpisode(buffers[e]);
       buffers[e].Clear();
+      broken_in_a_row[e] = 0;
       driver.NextSequence(e);
       ++p.episodes;
       p.frames += config.sequence_length;
@@ -93,7 +99,16 @@ RecordResult RecordDataset(MotionDriver& driver, const SensorsConfig& sensors,
     if (p.episodes >= p.target_episodes) break;
     driver.Advance();
     for (int e = 0; e < n; ++e) {
-      if (driver.Broken(e)) buffers[e].Clear();
+      if (!driver.Broken(e)) continue;
+      buffers[e].Clear();
+      if (++broken_in_a_row[e] >= kMaxBrokenSequencesInARow) {
+        throw std::runtime_error(
+            "dataset: env " + std::to_string(e) + " had " +
+            std::to_string(kMaxBrokenSequencesInARow) + " sequences in a row end before " +
+            std::to_string(config.sequence_length) + " frames (its episode ended: the policy " +
+            "falls sooner than a sequence lasts); lower dataset.sequence_length or record with a "
+            "policy that walks on this terrain");
+      }
     }
   }
   RecordResult r;

@@ -36,7 +36,12 @@ struct RecordResult {
 DatasetMetadata MakeDatasetMetadata(const SensorsConfig& sensors, const EnvConfig& env,
                                     const DatasetConfig& config, const TerrainMap& terrain);
 
-// `threads` 0 = OpenMP default. `progress` (optional) is called after every frame step.
+// Sequences in a row that one env may lose to a driver break (an episode that ended) before
+// RecordDataset gives up.
+inline constexpr int kMaxBrokenSequencesInARow = 50;
+
+// `threads` 0 = OpenMP default. `progress` (optional) is called after every frame step. Throws
+// std::runtime_error when an env loses kMaxBrokenSequencesInARow sequences in a row.
 RecordResult RecordDataset(MotionDriver& driver, const SensorsConfig& sensors,
                            const HeightmapConfig& heightmap, const DatasetConfig& config,
                            int threads, DatasetWriter* writer,

@@ -469,5 +469,53 @@ TEST(DatasetRecorder, TinyRecordingHasConsistentFramesAndState) {
   std::filesystem::remove(path2);
 }
 
+// A driver whose every frame breaks the sequence (a policy that falls at once).
+class AlwaysBrokenDriver : public MotionDriver {
+ public:
+  explicit AlwaysBrokenDriver(MotionDriver* inner) : inner_(inner) {}
+  int num_envs() const override { return inner_->num_envs(); }
+  const mjModel* model() const override { return inner_->model(); }
+  const TerrainMap& terrain() const override { return inner_->terrain(); }
+  const mjData* data(int env) const override { return inner_->data(env); }
+  BaseKinematics Base(int env) const override { return inner_->Base(env); }
+  void Advance() override {
+    inner_->Advance();
+    ++advances;
+  }
+  bool Broken(int) const override { return true; }
+  void NextSequence(int env) override { inner_->NextSequence(env); }
+  int advances = 0;
+
+ private:
+  MotionDriver* inner_;
+};
+
+TEST(DatasetRecorder, GivesUpOnADriverWhoseSequencesAlwaysBreak) {
+  EnvConfig env = SmallEnv({"flat"});
+  SensorsConfig sensors;
+  sensors.depth.width = 8;
+  sensors.depth.height = 6;
+  sensors.lidar.points_per_frame = 200;
+  DatasetConfig dc;
+  dc.samples = 10;
+  dc.sequence_length = 5;
+  ScriptedDriver scripted(env, dc);
+  AlwaysBrokenDriver driver(&scripted);
+  const std::string path = TempFile("always_broken.h5");
+  DatasetWriter writer(path, MakeDatasetMetadata(sensors, env, dc, driver.terrain()),
+                       {dc.compression, dc.chunk_frames});
+  try {
+    RecordDataset(driver, sensors, env.heightmap, dc, 1, &writer);
+    ADD_FAILURE() << "recorded forever-broken sequences";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(std::to_string(kMaxBrokenSequencesInARow) + " sequences in a row"),
+              std::string::npos) << what;
+    EXPECT_NE(what.find("dataset.sequence_length"), std::string::npos) << what;
+  }
+  EXPECT_EQ(driver.advances, kMaxBrokenSequencesInARow);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace hmloco
