@@ -1,5 +1,11 @@
 #include "app/policy_contract.h"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
 namespace hmloco::app {
 namespace {
 
@@ -73,6 +79,82 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
               "yaw-aligned grid, index = iy * nx + ix (ix forward from the rear edge, iy from the "
               "right edge); value = terrain height - base height + base_offset, clipped");
   return c;
+}
+
+namespace {
+
+std::string Text(const rl::CheckpointContract::Value& v) {
+  if (const auto* s = std::get_if<std::string>(&v)) return "'" + *s + "'";
+  if (const auto* d = std::get_if<double>(&v)) {
+    std::ostringstream o;
+    o << *d;
+    return o.str();
+  }
+  std::ostringstream o;
+  o << "[";
+  if (const auto* vec = std::get_if<std::vector<double>>(&v)) {
+    for (size_t i = 0; i < vec->size(); ++i) o << (i ? ", " : "") << (*vec)[i];
+  } else {
+    const auto& strings = std::get<std::vector<std::string>>(v);
+    for (size_t i = 0; i < strings.size(); ++i) o << (i ? ", " : "") << strings[i];
+  }
+  return o.str() + "]";
+}
+
+bool Equal(const rl::CheckpointContract::Value& a, const rl::CheckpointContract::Value& b) {
+  if (a.index() != b.index()) return false;
+  auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x)); };
+  if (const auto* x = std::get_if<double>(&a)) return close(*x, std::get<double>(b));
+  if (const auto* x = std::get_if<std::vector<double>>(&a)) {
+    const auto& y = std::get<std::vector<double>>(b);
+    if (x->size() != y.size()) return false;
+    for (size_t i = 0; i < x->size(); ++i) {
+      if (!close((*x)[i], y[i])) return false;
+    }
+    return true;
+  }
+  return a == b;
+}
+
+}  // namespace
+
+std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy,
+                                            const rl::CheckpointContract& env) {
+  static const char* const kInterface[] = {
+      "joint_names",          "default_joint_pos",        "action_scale",
+      "kp",                   "kd",                       "physics_dt",
+      "decimation",           "gait_period_s",            "obs.policy.slice_names",
+      "obs.policy.slice_sizes", "obs.policy.history",     "obs.policy.terms",
+      "obs.policy.term_scale", "obs.policy.term_clip",    "heightmap.grid_nx_ny",
+      "heightmap.resolution", "heightmap.offset_x",       "heightmap.base_offset"};
+  std::vector<std::string> mismatches;
+  for (const char* key : kInterface) {
+    const auto a = policy.values().find(key), b = env.values().find(key);
+    if (a == policy.values().end() || b == env.values().end()) continue;
+    if (!Equal(a->second, b->second)) {
+      mismatches.push_back(std::string(key) + " is " + Text(a->second) + " in the policy, " +
+                           Text(b->second) + " in the env");
+    }
+  }
+  return mismatches;
+}
+
+void RequirePolicyFitsEnv(const ActorCritic& policy, const rl::CheckpointContract& contract,
+                          const std::string& file, const VecEnv& env) {
+  if (policy.actor_obs_dim() != env.policy_obs_dim() || policy.action_dim() != env.action_dim()) {
+    throw std::runtime_error(file + ": policy expects " + std::to_string(policy.actor_obs_dim()) +
+                             " observations and " + std::to_string(policy.action_dim()) +
+                             " actions, the env gives " + std::to_string(env.policy_obs_dim()) +
+                             " and " + std::to_string(env.action_dim()) +
+                             " (pass the env config the policy was trained with)");
+  }
+  const std::vector<std::string> mismatches = ContractMismatches(contract, MakePolicyContract(env));
+  if (mismatches.empty()) return;
+  std::string text;
+  for (const std::string& m : mismatches) text += "\n  " + m;
+  throw std::runtime_error(file + ": the policy's contract does not match the env (pass the config "
+                           "the policy was trained with, or drop the --set that changes it):" +
+                           text);
 }
 
 }  // namespace hmloco::app

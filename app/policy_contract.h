@@ -3,11 +3,30 @@
 // observation terms with their slices, scales, noise and clips, and the heightmap grid.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "envs/vec_env.h"
+#include "policy/actor_critic.h"
 #include "rl/checkpoint.h"
 
 namespace hmloco::app {
 
 rl::CheckpointContract MakePolicyContract(const VecEnv& env);
+
+// The contract fields that give the policy's inputs and outputs their meaning: joint order and
+// default pose, action scale, PD gains, physics dt and decimation, gait period, the actor's
+// observation terms in order with their sizes, scales and clips, and the heightmap grid.
+// (Not compared: the heightmap source and the observation noise, which evaluations vary on
+// purpose.) A field missing on either side (an older file) is not compared.
+std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy,
+                                            const rl::CheckpointContract& env);
+
+// Throws std::runtime_error naming `file` when the policy does not fit `env`: another
+// observation or action size, or any ContractMismatches (all of them listed), so a policy never
+// runs on observations of another layout (two swapped terms of equal size, a transposed grid)
+// or with another action scale or control rate.
+void RequirePolicyFitsEnv(const ActorCritic& policy, const rl::CheckpointContract& contract,
+                          const std::string& file, const VecEnv& env);
 
 }  // namespace hmloco::app

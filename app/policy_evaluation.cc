@@ -6,22 +6,17 @@
 #include <stdexcept>
 
 #include "app/env_factory.h"
+#include "app/policy_contract.h"
 
 namespace hmloco::app {
 
-PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy, int episodes,
+PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
+                                const rl::CheckpointContract& contract, int episodes,
                                 const std::string& checkpoint) {
   AppConfig config = config_in;
   config.env.num_envs = episodes;
   auto env = MakeVecEnv(config);
-  if (policy.actor_obs_dim() != env->policy_obs_dim() ||
-      policy.action_dim() != env->action_dim()) {
-    throw std::runtime_error(checkpoint + ": policy expects " +
-                             std::to_string(policy.actor_obs_dim()) + " observations and " +
-                             std::to_string(policy.action_dim()) + " actions, the env gives " +
-                             std::to_string(env->policy_obs_dim()) + " and " +
-                             std::to_string(env->action_dim()));
-  }
+  RequirePolicyFitsEnv(policy, contract, checkpoint, *env);
   PolicyEvaluation result;
   result.heightmap_source = env->spec().heightmap_source;
   const int n = env->num_envs();

@@ -10,6 +10,7 @@
 
 #include "app/config/app_config.h"
 #include "policy/actor_critic.h"
+#include "rl/checkpoint.h"
 
 namespace hmloco::app {
 
@@ -35,8 +36,9 @@ struct PolicyEvaluation {
 };
 
 // Runs config.env with num_envs = `episodes`. Throws std::runtime_error naming `checkpoint` when
-// the policy's observation or action size does not fit the env.
-PolicyEvaluation EvaluatePolicy(const AppConfig& config, ActorCritic& policy, int episodes,
+// the policy (with its `contract`) does not fit the env (RequirePolicyFitsEnv).
+PolicyEvaluation EvaluatePolicy(const AppConfig& config, ActorCritic& policy,
+                                const rl::CheckpointContract& contract, int episodes,
                                 const std::string& checkpoint);
 
 // Rounded to `digits` significant digits: JSON shows what the episode count supports.

@@ -35,7 +35,8 @@ void RunEval(const EvalOptions& o) {
   AppConfig config = LoadCheckpointConfig(o.checkpoint, o.config, o.overrides);
   rl::CheckpointInfo info;
   auto policy = rl::LoadPolicy(o.checkpoint, &info);
-  const PolicyEvaluation eval = EvaluatePolicy(config, *policy, o.episodes, o.checkpoint);
+  const PolicyEvaluation eval =
+      EvaluatePolicy(config, *policy, info.contract, o.episodes, o.checkpoint);
   config.env.num_envs = o.episodes;
   const RunDirectory run = RunDirectory::Create("eval", config.doc, o.out);
   const std::vector<EpisodeRow>& rows = eval.episodes;

@@ -143,7 +143,8 @@ void RunRobustness(const RobustnessOptions& o) {
     for (double level : values) {
       AppConfig noisy = config;
       ApplyNoise(kind, level, step_dt, &noisy.env.heightmap);
-      const PolicyEvaluation e = EvaluatePolicy(noisy, *policy, o.episodes, o.checkpoint);
+      const PolicyEvaluation e =
+          EvaluatePolicy(noisy, *policy, info.contract, o.episodes, o.checkpoint);
       nlohmann::json row = SummarizeByTerrain(e.episodes);
       row["level"] = level;
       if (e.heightmap_cells > 0) {
