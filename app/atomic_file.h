@@ -10,4 +10,13 @@ namespace hmloco::app {
 // Throws std::runtime_error naming the file and the OS reason.
 void WriteTextAtomically(const std::string& path, const std::string& text);
 
+// For writers that fill a file themselves (HDF5 datasets, videos): the temporary beside `path`
+// to write instead (PATH.tmp), and the rename over `path` once it is complete (throws naming
+// both files and the OS reason, and removes the temporary).
+std::string TemporaryPathFor(const std::string& path);
+void CommitTemporary(const std::string& tmp, const std::string& path);
+
+// Copies `from` to `to` through to's temporary (a kill mid-copy leaves `to` as it was).
+void CopyFileAtomically(const std::string& from, const std::string& to);
+
 }  // namespace hmloco::app

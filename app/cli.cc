@@ -1,13 +1,15 @@
 #include "app/cli.h"
 
-#include <spdlog/spdlog.h>
 #include <Eigen/Core>
+#include <H5Cpp.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <iostream>
 
 #include "app/commands/command.h"
+#include "app/run_directory.h"
 #include "envs/env_config.h"
 
 namespace hmloco::app {
@@ -26,6 +28,7 @@ void EnsurePassiveOpenMpWait(char** argv) {
 
 int RunCli(int argc, char** argv) {
   EnsurePassiveOpenMpWait(argv);
+  SetCommandLine(argc, argv);
   // The networks' GEMMs run on one thread: Eigen's OpenMP-threaded GEMM contends with the env's
   // OpenMP workers on a shared host (a PPO update measured 15x slower with 2 Eigen threads).
   Eigen::setNbThreads(1);
@@ -56,6 +59,14 @@ int RunCli(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
+    return 1;
+  } catch (const H5::Exception& e) {
+    // HDF5's C++ exceptions are not std::exceptions; a command that lets one through still
+    // gets a message instead of std::terminate.
+    spdlog::error("HDF5: {} ({})", e.getDetailMsg(), e.getFuncName());
+    return 1;
+  } catch (...) {
+    spdlog::error("unexpected error of unknown type (a bug: please report the command line)");
     return 1;
   }
   return 0;

@@ -1,5 +1,6 @@
 #include "app/metrics_log.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -20,26 +21,59 @@ std::string Join(const std::vector<std::string>& columns) {
   return line;
 }
 
+// The first of PATH.old, PATH.old.1, PATH.old.2, ... that does not exist.
+std::string FreeOldName(const std::string& path) {
+  std::string name = path + ".old";
+  for (int i = 1; std::filesystem::exists(name); ++i) name = path + ".old." + std::to_string(i);
+  return name;
+}
+
+// The rows of `lines` (after the header) whose iteration is 1..last, complete lines only.
+std::vector<std::string> RowsThrough(const std::vector<std::string>& lines, int last) {
+  std::vector<std::string> kept;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    char* end = nullptr;
+    const long iteration = std::strtol(lines[i].c_str(), &end, 10);
+    if (end == lines[i].c_str() || *end != ',') continue;  // not a row (a cut line)
+    if (iteration >= 1 && iteration <= last) kept.push_back(lines[i]);
+  }
+  return kept;
+}
+
 }  // namespace
 
 MetricsLog::MetricsLog(const std::string& path, const std::vector<std::string>& episode_names,
-                       const std::vector<std::string>& gauge_names) {
+                       const std::vector<std::string>& gauge_names, int resumed_iteration) {
   columns_.assign(std::begin(kFixedColumns), std::end(kFixedColumns));
   columns_.insert(columns_.end(), episode_names.begin(), episode_names.end());
   columns_.insert(columns_.end(), gauge_names.begin(), gauge_names.end());
   const std::string header = Join(columns_);
-  bool append = false;
+  std::vector<std::string> rows;  // kept from the existing file
   if (std::filesystem::exists(path)) {
-    std::ifstream in(path);
-    std::string first;
-    std::getline(in, first);
-    append = first == header;
-    if (!append) std::filesystem::rename(path, path + ".old");
+    std::vector<std::string> lines;
+    bool last_line_complete = true;
+    {
+      std::ifstream in(path);
+      std::string line;
+      while (std::getline(in, line)) {
+        last_line_complete = !in.eof();
+        lines.push_back(line);
+      }
+    }
+    if (!lines.empty() && !last_line_complete) lines.pop_back();  // cut by a kill mid-write
+    const bool same_header = !lines.empty() && lines[0] == header;
+    if (resumed_iteration > 0 && same_header) rows = RowsThrough(lines, resumed_iteration);
+    const bool keep_as_is = same_header && last_line_complete && rows.size() + 1 == lines.size();
+    if (!keep_as_is) {
+      std::filesystem::rename(path, FreeOldName(path));  // replaced or trimmed: keep it whole
+    }
   }
-  file_ = std::fopen(path.c_str(), append ? "a" : "w");
+  const bool fresh = !std::filesystem::exists(path);
+  file_ = std::fopen(path.c_str(), fresh ? "w" : "a");
   if (!file_) throw std::runtime_error(path + ": cannot open for writing");
-  if (!append) {
+  if (fresh) {
     std::fprintf(file_, "%s\n", header.c_str());
+    for (const std::string& row : rows) std::fprintf(file_, "%s\n", row.c_str());
     std::fflush(file_);
   }
 }

@@ -4,8 +4,8 @@
 //
 // Ctrl-C: the first one stops recording after the current frame, drops the unfinished episodes
 // and finishes the file as complete with the episodes written so far (attribute interrupted = 1);
-// a second Ctrl-C kills the process and leaves the file marked incomplete (complete = 0), which
-// readers refuse.
+// a second Ctrl-C kills the process and leaves OUT.tmp marked incomplete (complete = 0), which
+// readers refuse; the file is written as OUT.tmp and renamed to OUT only when finished.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -13,9 +13,12 @@
 #include <memory>
 #include <string>
 
+#include "app/atomic_file.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/interrupt.h"
+#include "app/output_guard.h"
+#include "app/policy_contract.h"
 #include "app/plot/image_grid.h"
 #include "app/run_directory.h"
 #include "envs/scene.h"
@@ -32,16 +35,8 @@ namespace {
 class PolicyDriver : public MotionDriver {
  public:
   PolicyDriver(const AppConfig& config, const std::string& checkpoint, double frame_rate)
-      : env_(MakeVecEnv(config)), policy_(rl::LoadPolicy(checkpoint)) {
-    if (policy_->actor_obs_dim() != env_->policy_obs_dim() ||
-        policy_->action_dim() != env_->action_dim()) {
-      throw std::runtime_error(checkpoint + ": policy expects " +
-                               std::to_string(policy_->actor_obs_dim()) + " observations and " +
-                               std::to_string(policy_->action_dim()) + " actions, the env gives " +
-                               std::to_string(env_->policy_obs_dim()) + " and " +
-                               std::to_string(env_->action_dim()) +
-                               " (pass the env config the policy was trained with)");
-    }
+      : env_(MakeVecEnv(config)), policy_(rl::LoadPolicy(checkpoint, &info_)) {
+    RequirePolicyFitsEnv(*policy_, info_.contract, checkpoint, *env_);
     steps_per_frame_ = ControlStepsPerFrame(frame_rate, env_->step_dt());
     broken_.assign(env_->num_envs(), 0);
     env_->Reset();
@@ -67,6 +62,7 @@ class PolicyDriver : public MotionDriver {
   void NextSequence(int env) override {}  // the next window of the same env episode
 
  private:
+  rl::CheckpointInfo info_;  // before policy_: LoadPolicy fills it
   std::unique_ptr<VecEnv> env_;
   std::unique_ptr<ActorCritic> policy_;
   int steps_per_frame_ = 1;
@@ -168,6 +164,7 @@ struct DatasetOptions {
 
 void RunDataset(const DatasetOptions& o) {
   InstallConsoleLogger();
+  RequireDistinctFiles({"--out", o.out}, {{"--checkpoint", o.checkpoint}});
   AppConfig config = o.config.Load();
   if (o.samples > 0) config.dataset.samples = o.samples;
   std::unique_ptr<MotionDriver> driver;
@@ -191,8 +188,10 @@ void RunDataset(const DatasetOptions& o) {
   spdlog::info("dataset: {} frames ({} envs, {} frames per episode, driver {}) -> {}",
                config.dataset.samples, driver->num_envs(), config.dataset.sequence_length,
                metadata.driver, o.out);
-  DatasetWriter writer(o.out, metadata,
-                       {config.dataset.compression, config.dataset.chunk_frames});
+  // Recorded into OUT.tmp and renamed over OUT when finished: an existing OUT stays whole until
+  // then, whatever stops the recording (a config error, a kill, a full disk).
+  const std::string tmp = TemporaryPathFor(o.out);
+  DatasetWriter writer(tmp, metadata, {config.dataset.compression, config.dataset.chunk_frames});
   ProgressBar bar;
   RecordProgress last;
   RecordResult result;
@@ -212,6 +211,7 @@ void RunDataset(const DatasetOptions& o) {
   bar.Update(last, true);
   writer.Finish(config.dataset.train_share, config.dataset.val_share, config.dataset.split_seed,
                 result.interrupted);
+  CommitTemporary(tmp, o.out);
   const double mib = std::filesystem::file_size(o.out) / (1024.0 * 1024.0);
   spdlog::info("{}{} episodes, {} frames in {:.1f} s ({:.1f} samples/s), {:.1f} MiB: {}",
                result.interrupted ? "interrupted: finished with " : "", result.episodes,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/commands/command.h"
+#include "app/output_guard.h"
 #include "rl/checkpoint.h"
 
 namespace hmloco::app {
@@ -20,9 +21,7 @@ void AddExportPolicyCommand(CLI::App& app) {
   cmd->add_option("--checkpoint", *checkpoint, "training checkpoint (.h5)")->required();
   cmd->add_option("--out", *out, "policy file to write (.h5)")->required();
   cmd->callback([checkpoint, out]() {
-    if (std::filesystem::absolute(*checkpoint) == std::filesystem::absolute(*out)) {
-      throw std::runtime_error(*out + ": --out must differ from --checkpoint");
-    }
+    RequireDistinctFiles({"--out", *out}, {{"--checkpoint", *checkpoint}});
     rl::CheckpointInfo info;
     std::unique_ptr<ActorCritic> policy = rl::LoadPolicy(*checkpoint, &info);
     info.rng_state.clear();  // only a resumed run would use it

@@ -19,6 +19,8 @@
 #include "app/checkpoint_config.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
+#include "app/output_guard.h"
+#include "app/policy_contract.h"
 #include "app/video/frame_strip.h"
 #include "app/video/video_writer.h"
 #include "envs/heightmap/heightmap_source.h"
@@ -62,6 +64,12 @@ void RunRender(const RenderOptions& o) {
     throw std::invalid_argument("render: give --checkpoint FILE or --random-policy");
   }
   if (!(o.seconds > 0.0)) throw std::invalid_argument("render: --seconds must be > 0");
+  const std::vector<NamedPath> inputs = {{"--checkpoint", o.checkpoint}, {"--config", o.config}};
+  RequireDistinctFiles({"--out", o.out}, inputs);
+  RequireDistinctFiles({"--strip", o.strip}, inputs);
+  if (!o.strip.empty() && o.strip == o.out) {
+    throw std::invalid_argument(o.strip + ": --strip and --out name the same file");
+  }
   VideoWriter::RequireFfmpeg(o.ffmpeg);  // before the minutes of work a video may take
   AppConfig config =
       o.random_policy
@@ -70,15 +78,10 @@ void RunRender(const RenderOptions& o) {
   config.env.num_envs = 1;
 
   std::unique_ptr<ActorCritic> policy;
-  if (!o.random_policy) policy = rl::LoadPolicy(o.checkpoint);
+  rl::CheckpointInfo info;
+  if (!o.random_policy) policy = rl::LoadPolicy(o.checkpoint, &info);
   auto env = MakeVecEnv(config);
-  if (policy && (policy->actor_obs_dim() != env->policy_obs_dim() ||
-                 policy->action_dim() != env->action_dim())) {
-    throw std::runtime_error(
-        o.checkpoint + ": policy expects " + std::to_string(policy->actor_obs_dim()) +
-        " observations and " + std::to_string(policy->action_dim()) + " actions, the env gives " +
-        std::to_string(env->policy_obs_dim()) + " and " + std::to_string(env->action_dim()));
-  }
+  if (policy) RequirePolicyFitsEnv(*policy, info.contract, o.checkpoint, *env);
 
   // One frame every `stride` control steps.
   const double control_hz = 1.0 / env->step_dt();

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 
+#include "app/atomic_file.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/interrupt.h"
@@ -30,6 +31,7 @@ struct TrainOptions {
   std::string run_dir;
   std::string resume;
   std::string init_from;
+  bool overwrite = false;
 };
 
 std::string FormatDuration(double seconds) {
@@ -55,19 +57,57 @@ std::string FormatCount(double n) {
   return text;
 }
 
+// --resume takes a run directory or one of its model_<iteration>.h5 snapshots.
+struct ResumePoint {
+  std::string dir;
+  std::string checkpoint;
+};
+
+ResumePoint FindResumePoint(const std::string& resume) {
+  if (fs::is_directory(resume)) return {resume, (fs::path(resume) / "checkpoint.h5").string()};
+  const fs::path file(resume);
+  if (fs::is_regular_file(file) && file.extension() == ".h5") {
+    const std::string dir = file.has_parent_path() ? file.parent_path().string() : ".";
+    return {dir, file.string()};
+  }
+  throw ConfigFileError(resume + ": --resume needs a run directory or a checkpoint .h5 in one");
+}
+
+// A resumed run keeps its env and networks: only these may change with --set.
+void RequireResumableOverrides(const std::vector<std::string>& overrides,
+                               const std::string& dir) {
+  for (const std::string& kv : overrides) {
+    const std::string key = kv.substr(0, kv.find('='));
+    const bool allowed = key.rfind("ppo.", 0) == 0 || key.rfind("runner.", 0) == 0 ||
+                         key.rfind("symmetry.", 0) == 0 || key == "env.threads";
+    if (!allowed) {
+      throw std::runtime_error(
+          "--set " + kv + ": a resumed run keeps its env and networks (only ppo.*, runner.*, "
+          "symmetry.* and env.threads may change); start a new run from it with --init-from " +
+          dir + "/checkpoint.h5");
+    }
+  }
+}
+
 void RunTrain(const TrainOptions& o) {
-  // Configuration: a resumed run starts from its own resolved config, then --set.
-  AppConfig config = [&] {
-    if (o.resume.empty()) return o.config.Load();
-    const std::string resolved = o.resume + "/config.yaml";
-    if (!fs::exists(resolved)) throw ConfigFileError(resolved + ": no such file (not a run dir?)");
-    return LoadAppConfig(resolved, o.config.overrides);
-  }();
   if (!o.resume.empty() && !o.init_from.empty()) {
     throw std::runtime_error("--resume continues a run and --init-from starts a new one: give one");
   }
-  // Everything that can fail on the inputs (env, networks, the warm start) runs before the run
-  // directory is created, so a bad input leaves no directory and touches no file.
+  if (!o.resume.empty() && (!o.run_dir.empty() || o.overwrite)) {
+    throw std::runtime_error("--resume names its run directory: --run-dir and --overwrite do not "
+                             "apply");
+  }
+  const ResumePoint resume = o.resume.empty() ? ResumePoint{} : FindResumePoint(o.resume);
+  // Configuration: a resumed run starts from its own resolved config, then --set.
+  AppConfig config = [&] {
+    if (o.resume.empty()) return o.config.Load();
+    const std::string resolved = resume.dir + "/config.yaml";
+    if (!fs::exists(resolved)) throw ConfigFileError(resolved + ": no such file (not a run dir?)");
+    RequireResumableOverrides(o.config.overrides, resume.dir);
+    return LoadAppConfig(resolved, o.config.overrides);
+  }();
+  // Everything that can fail on the inputs (env, networks, the warm start, the checkpoint to
+  // resume) runs before anything in the run directory is written, so a bad input touches no file.
   auto env = MakeVecEnv(config);
   rl::OnPolicyRunner runner(env.get(), config.policy, config.ppo, config.runner.seed);
   rl::CheckpointContract contract = MakePolicyContract(*env);
@@ -91,22 +131,52 @@ void RunTrain(const TrainOptions& o) {
                                             &runner.actor_critic()).Summary();
     contract.SetString("init_from", o.init_from);
   }
-  const std::string dir = !o.resume.empty() ? o.resume : o.run_dir;
-  const RunDirectory run = RunDirectory::Create(config.runner.name, config.doc, dir);
-  const std::string config_text = config.doc.Dump();
+  // The directory's lock first: a second process on it fails here, before reading or writing.
+  const RunDirectory run =
+      RunDirectory::Open(config.runner.name, !o.resume.empty() ? resume.dir : o.run_dir);
   const std::string latest = run.File("checkpoint.h5");
-  if (!warm_start_summary.empty()) {
-    spdlog::info("initialised from {}:\n{}", o.init_from, warm_start_summary);
+  if (o.resume.empty() && run.HoldsRun()) {
+    if (!o.overwrite) {
+      throw std::runtime_error(run.path() + ": the directory holds a run (checkpoint.h5, "
+                               "metrics.csv); continue it with --resume " + run.path() +
+                               ", or pass --overwrite to start a new run in its place");
+    }
+    run.RemoveRunFiles();
   }
   if (!o.resume.empty()) {
-    if (!fs::exists(latest)) throw std::runtime_error(latest + ": no checkpoint to resume from");
-    const rl::CheckpointInfo resumed = rl::LoadRunnerCheckpoint(latest, &runner);
+    if (!fs::exists(resume.checkpoint)) {
+      throw std::runtime_error(resume.checkpoint + ": no checkpoint to resume from");
+    }
+    const rl::CheckpointInfo resumed = rl::LoadRunnerCheckpoint(resume.checkpoint, &runner);
+    if (config.ppo.max_iterations <= runner.iteration()) {
+      throw ConfigError("ppo.max_iterations",
+                        std::to_string(config.ppo.max_iterations) + " is not above the iteration " +
+                            std::to_string(runner.iteration()) + " of " + resume.checkpoint +
+                            ": raise it with --set ppo.max_iterations=N to train further");
+    }
+    // Resuming from an older snapshot: the newer latest checkpoint is kept as its own snapshot
+    // before the next save replaces it.
+    std::error_code no_latest;
+    if (fs::exists(latest) && !fs::equivalent(resume.checkpoint, latest, no_latest)) {
+      const int newer = rl::ReadCheckpointInfo(latest).iteration;
+      const std::string keep = run.File("model_" + std::to_string(newer) + ".h5");
+      if (newer > runner.iteration() && !fs::exists(keep)) CopyFileAtomically(latest, keep);
+    }
     // A run started with --init-from keeps saying so.
     if (resumed.contract.Has("init_from")) {
       contract.SetString("init_from", resumed.contract.GetString("init_from"));
     }
     runner.set_max_iterations(config.ppo.max_iterations);
-    spdlog::info("resumed {} at iteration {} ({} env steps), lr {:.2e}", latest,
+  }
+  run.WriteConfig(config.doc);
+  run.InstallLogger();
+  run.RecordInvocation();
+  const std::string config_text = config.doc.Dump();
+  if (!warm_start_summary.empty()) {
+    spdlog::info("initialised from {}:\n{}", o.init_from, warm_start_summary);
+  }
+  if (!o.resume.empty()) {
+    spdlog::info("resumed {} at iteration {} ({} env steps), lr {:.2e}", resume.checkpoint,
                  runner.iteration(), runner.total_env_steps(), runner.ppo().learning_rate());
   }
   spdlog::info("training: {} envs x {} steps per iteration, {} iterations, policy obs {}, "
@@ -114,7 +184,8 @@ void RunTrain(const TrainOptions& o) {
                env->num_envs(), config.ppo.num_steps_per_env, runner.max_iterations(),
                env->policy_obs_dim(), env->critic_obs_dim(), env->action_dim());
 
-  MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names, env->gauge_names());
+  MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names, env->gauge_names(),
+                     runner.iteration());
   auto save = [&](const char* why) {
     rl::SaveRunnerCheckpoint(latest, runner, config_text, CodeVersion(), contract);
     spdlog::info("checkpoint ({}): {} at iteration {}", why, latest, runner.iteration());
@@ -141,8 +212,7 @@ void RunTrain(const TrainOptions& o) {
                  FormatDuration(log.eta_s));
     if (log.iteration % config.runner.save_interval == 0) {
       save("interval");
-      fs::copy_file(latest, run.File("model_" + std::to_string(log.iteration) + ".h5"),
-                    fs::copy_options::overwrite_existing);
+      CopyFileAtomically(latest, run.File("model_" + std::to_string(log.iteration) + ".h5"));
     }
     if (config.runner.max_wall_clock_s > 0 && log.elapsed_s >= config.runner.max_wall_clock_s) {
       spdlog::info("runner.max_wall_clock_s = {} s reached", config.runner.max_wall_clock_s);
@@ -161,7 +231,10 @@ void AddTrainCommand(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   AddConfigOptions(cmd, &o->config, ResolveTrainConfigPath());
   cmd->add_option("--run-dir", o->run_dir, "run directory (default runs/<name>-<timestamp>)");
-  cmd->add_option("--resume", o->resume, "continue the run in this directory");
+  cmd->add_option("--resume", o->resume,
+                  "continue the run in this directory (or from one of its model_N.h5)");
+  cmd->add_flag("--overwrite", o->overwrite,
+                "start a new run in a --run-dir that holds one (its run files are removed)");
   cmd->add_option("--init-from", o->init_from,
                   "start from this policy's weights (checkpoint or export); observation terms "
                   "it lacks start at zero");

@@ -40,8 +40,9 @@ int ThreadsPerRun(const SweepOptions& o) {
 std::vector<std::string> TrainArgs(const SweepSpec& spec, const SweepRun& run,
                                    const SweepOptions& o) {
   const fs::path dir = fs::path(o.out) / run.name;
+  // An unfinished variant (a killed sweep) starts over in its directory.
   std::vector<std::string> args = {"train", "--config", spec.base, "--run-dir",
-                                   (dir / "train").string()};
+                                   (dir / "train").string(), "--overwrite"};
   if (!spec.init_from.empty()) {
     args.push_back("--init-from");
     args.push_back(spec.init_from);
