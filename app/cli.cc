@@ -40,6 +40,7 @@ int RunCli(int argc, char** argv) {
   AddRobustnessCommand(app);
   AddSweepCommand(app);
   AddPlotCommand(app);
+  AddReportCommand(app);
   AddExportPolicyCommand(app);
   AddRenderCommand(app);
   AddDatasetCommand(app);

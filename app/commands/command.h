@@ -30,6 +30,7 @@ void AddEvalCommand(CLI::App& app);
 void AddRobustnessCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
+void AddReportCommand(CLI::App& app);
 void AddExportPolicyCommand(CLI::App& app);  // export_policy.cc
 void AddRenderCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
