@@ -17,5 +17,5 @@ dom=$("$browser" "${flags[@]}" --dump-dom "file://$report" 2>/dev/null)
 check=$(grep -o 'data-report-check="[^"]*"' <<<"$dom" | head -1 | cut -d'"' -f2)
 "$browser" "${flags[@]}" --window-size=1600,2400 --screenshot="${report%.html}.screenshot.png" \
   "file://$report" >/dev/null 2>&1 || true
-echo "${report}: ${check:-no check ran (the page's script did not load)}"
+echo "${report}: ${check:-no check ran: the inline script of the page did not run}"
 [[ "$check" == ok* ]]

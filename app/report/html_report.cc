@@ -57,8 +57,17 @@ std::vector<fs::path> FindFiles(const fs::path& dir, const std::vector<std::stri
       found.push_back(fs::relative(p, dir));
     }
   }
-  std::sort(found.begin(), found.end(), [](const fs::path& a, const fs::path& b) {
+  // A run's overview figures lead; then the shallowest first, by name.
+  auto rank = [](const fs::path& p) {
+    const std::string name = p.filename().string();
+    const bool top = std::distance(p.begin(), p.end()) == 1;
+    if (top && name == "training.png") return 0;
+    if (top && (name == "comparison.png" || name == "summary.png")) return 1;
+    return 2;
+  };
+  std::sort(found.begin(), found.end(), [&](const fs::path& a, const fs::path& b) {
     const auto da = std::distance(a.begin(), a.end()), db = std::distance(b.begin(), b.end());
+    if (rank(a) != rank(b)) return rank(a) < rank(b);
     return da != db ? da < db : a < b;
   });
   return found;
