@@ -122,6 +122,10 @@ plot::Panel LevelPanel(const nlohmann::json& kinds, const std::string& title,
       series.x.push_back(row["level"].get<double>());
       const auto& v = row["all"][key];
       series.y.push_back(v.is_object() ? v["mean"].get<double>() : v.get<double>());
+      // The 95 % interval as an error bar (Wilson for the fall rate, normal for the errors).
+      const auto& ci = v.is_object() ? v["ci95"] : row["all"][key + "_ci95"];
+      series.lower.push_back(ci.is_array() ? ci[0].get<double>() : NAN);
+      series.upper.push_back(ci.is_array() ? ci[1].get<double>() : NAN);
     }
     panel.series.push_back(series);
   }

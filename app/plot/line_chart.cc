@@ -74,10 +74,15 @@ void DrawPanel(Canvas& canvas, const Rect& area, const Panel& panel, int text_sc
   size_t finite_points = 0;
   for (const Series& series : panel.series) {
     const size_t n = std::min(series.x.size(), series.y.size());
+    const bool bars = series.lower.size() == n && series.upper.size() == n;
     for (size_t i = 0; i < n; ++i) {
       if (!std::isfinite(series.x[i]) || !std::isfinite(series.y[i])) continue;
       xr.Add(series.x[i]);
       yr.Add(series.y[i]);
+      if (bars && std::isfinite(series.lower[i]) && std::isfinite(series.upper[i])) {
+        yr.Add(series.lower[i]);
+        yr.Add(series.upper[i]);
+      }
       ++finite_points;
     }
   }
@@ -189,6 +194,22 @@ void DrawPanel(Canvas& canvas, const Rect& area, const Panel& panel, int text_sc
         canvas.DrawPolyline(points, stroke);
       }
     };
+    // Error bars under the curve: a vertical line with caps per point.
+    if (series.lower.size() == n && series.upper.size() == n) {
+      const double cap = 3.0 * s;
+      for (size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(series.x[i]) || !std::isfinite(series.lower[i]) ||
+            !std::isfinite(series.upper[i])) {
+          continue;
+        }
+        const double px = to_px(series.x[i]);
+        const double lo = to_py(series.lower[i]), hi = to_py(series.upper[i]);
+        const Stroke bar{series.color, std::max(1.0, line_w * 0.6), 1.0, /*antialias=*/false};
+        canvas.DrawLine({px, lo}, {px, hi}, bar);
+        canvas.DrawLine({px - cap, lo}, {px + cap, lo}, bar);
+        canvas.DrawLine({px - cap, hi}, {px + cap, hi}, bar);
+      }
+    }
     if (panel.smoothing > 0.0 && finite > 2) {
       draw(y, {series.color, std::max(1.0, line_w * 0.7), 0.28});
       draw(SmoothEma(y, panel.smoothing), {series.color, line_w});

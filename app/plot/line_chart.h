@@ -13,6 +13,8 @@ struct Series {
   std::string name;  // legend entry; the legend shows when a panel has two or more named series
   Color color = SeriesColor(0);
   std::vector<double> x, y;  // same length; points with a non-finite x or y are skipped
+  // Optional error bars (e.g. 95 % intervals): both empty, or both of y's length.
+  std::vector<double> lower, upper;
 };
 
 struct Panel {

@@ -359,6 +359,33 @@ TEST(LineChart, EmptyConstantAndNanSeriesRender) {
   EXPECT_GT(best_row_count, 150);  // a horizontal line across most of the 300-pixel panel
 }
 
+TEST(LineChart, ErrorBarsAreVerticalLinesAtTheirPointsWithinTheAxisRange) {
+  // A constant series at y = 1 with bars of +-1 at x = 0 and 2: the bars span a column of the
+  // series colour taller than the flat curve, and the y range grows to hold them.
+  Panel bars{"bars", "x", "y", {}};
+  bars.series = {{"", SeriesColor(0), {0, 1, 2}, {1, 1, 1}, {0, NAN, 0}, {2, NAN, 2}}};
+  Panel plain = bars;
+  plain.series[0].lower.clear();
+  plain.series[0].upper.clear();
+  auto tallest_column = [](const Canvas& c) {
+    int best = 0;
+    for (int x = 0; x < c.width(); ++x) {
+      int count = 0;
+      for (int y = 0; y < c.height(); ++y) {
+        const Color p = c.GetPixel(x, y), want = SeriesColor(0);
+        count += std::abs(p.r - want.r) <= 60 && std::abs(p.g - want.g) <= 60 &&
+                 std::abs(p.b - want.b) <= 60;
+      }
+      best = std::max(best, count);
+    }
+    return best;
+  };
+  const int with_bars = tallest_column(RenderLineFigure({bars}, {"", 1, 300, 200, 1}));
+  const int without = tallest_column(RenderLineFigure({plain}, {"", 1, 300, 200, 1}));
+  EXPECT_LT(without, 10);     // a flat line: a few pixels per column
+  EXPECT_GT(with_bars, 100);  // the bar spans most of the plot's height (range 0..2)
+}
+
 TEST(ImageGrid, HeightmapTopViewAndTileRange) {
   // nx = 3 (forward), ny = 2 (left): index iy * nx + ix.
   Eigen::VectorXd h(6);
