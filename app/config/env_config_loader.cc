@@ -76,7 +76,8 @@ void ReadHeightmap(ConfigReader r, HeightmapConfig* c) {
   r.Get("base_offset", &c->base_offset, -10.0, 10.0);
   r.Get("eds_model", &c->eds_model);
   if (c->enabled && c->source == "eds" && c->eds_model.empty()) {
-    r.Fail("eds_model", "source 'eds' needs a model file (written by hmloco train-eds)");
+    r.Fail("eds_model", "source 'eds' needs a model file (written by hmloco train-eds), or "
+                        "'random' to time an untrained one");
   }
   ConfigReader n = r.Child("noise");
   n.Get("std", &c->noise.std, 0.0, 10.0);

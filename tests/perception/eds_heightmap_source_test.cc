@@ -347,6 +347,24 @@ void ExpectConfigError(const EnvConfig& config, const std::string& path,
   }
 }
 
+// eds_model: random times the closed loop without a trained file: the default architecture,
+// sized to the env's grid and sensors, steps like a loaded model.
+TEST_F(EdsSourceTest, RandomModelOfTheDefaultArchitectureStepsWithoutAFile) {
+  RegisterCapturingEds(settings_);
+  EnvConfig config = Config(1);
+  config.heightmap.eds_model = kRandomEdsModel;
+  VecEnv env(config);
+  ASSERT_NE(g_source, nullptr);
+  EXPECT_EQ(g_source->inference().config().gru_hidden, EdsConfig().gru_hidden);
+  EXPECT_EQ(g_source->inference().config().depth.raw_width, settings_.sensors.depth.width);
+  env.Reset();
+  Rng rng(3);
+  for (int t = 0; t < 12; ++t) {
+    env.Step(RandomActions(env.action_dim(), env.num_envs(), rng));
+    ASSERT_TRUE(env.heightmap().allFinite()) << t;
+  }
+}
+
 TEST_F(EdsSourceTest, RefusesBadModelsFilesAndRates) {
   RegisterEdsHeightmapSource(settings_);
   EnvConfig config = Config();

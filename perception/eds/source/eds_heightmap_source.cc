@@ -16,12 +16,32 @@ constexpr const char* kPath = "heightmap.eds_model";
 // Stream index that keeps the sensors' seeds apart from other users of seed + env.
 constexpr uint64_t kEdsSensorStream = 0x6564732d73656e73ULL;  // "eds-sens"
 
-std::unique_ptr<EdsModel> LoadModel(const HeightmapContext& context) {
+// heightmap.eds_model: random: the default architecture sized to the env's grid and sensors,
+// with random weights. Its heightmaps mean nothing, but it costs what a trained model of that
+// architecture costs (the cost does not depend on the weights), so anyone can time the closed
+// loop (hmloco bench env --set heightmap.source=eds --set heightmap.eds_model=random).
+std::unique_ptr<EdsModel> RandomModel(const HeightmapContext& context,
+                                      const SensorsConfig& sensors) {
+  EdsConfig c;
+  c.grid_nx = context.grid->nx;
+  c.grid_ny = context.grid->ny;
+  c.depth.raw_height = sensors.depth.height;
+  c.depth.raw_width = sensors.depth.width;
+  c.lidar.raw_height = sensors.range_image.height;
+  c.lidar.raw_width = sensors.range_image.width;
+  c.Validate();
+  return std::make_unique<EdsModel>(c, context.seed);
+}
+
+std::unique_ptr<EdsModel> LoadModel(const HeightmapContext& context,
+                                    const SensorsConfig& sensors) {
   if (!context.config) throw ConfigError("heightmap.source", "the heightmap context lacks config");
   const std::string& file = context.config->eds_model;
   if (file.empty()) {
-    throw ConfigError(kPath, "source 'eds' needs a model file (written by hmloco train-eds)");
+    throw ConfigError(kPath, "source 'eds' needs a model file (written by hmloco train-eds), or "
+                             "'random' to time an untrained one");
   }
+  if (file == kRandomEdsModel) return RandomModel(context, sensors);
   if (!std::filesystem::exists(file)) throw ConfigError(kPath, "'" + file + "' does not exist");
   try {
     return EdsModel::Load(file);
@@ -74,7 +94,8 @@ void CheckModel(const EdsConfig& c, const HeightmapGrid& grid, const HeightmapCo
 
 EdsHeightmapSource::EdsHeightmapSource(const HeightmapContext& context,
                                        const EdsSourceSettings& settings)
-    : EdsHeightmapSource(context, settings, LoadModel(context), ModelFile(context)) {}
+    : EdsHeightmapSource(context, settings, LoadModel(context, settings.sensors),
+                         ModelFile(context)) {}
 
 EdsHeightmapSource::EdsHeightmapSource(const HeightmapContext& context,
                                        const EdsSourceSettings& settings,

@@ -38,6 +38,10 @@
 
 namespace hmloco::eds {
 
+// heightmap.eds_model value for an untrained model of the default architecture, sized to the
+// env: meaningless heightmaps at a trained model's cost, for timing (hmloco bench env).
+inline constexpr const char* kRandomEdsModel = "random";
+
 // What the eds source needs beyond the env's HeightmapContext (sections outside `env:`).
 struct EdsSourceSettings {
   SensorsConfig sensors;
