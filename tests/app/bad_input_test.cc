@@ -23,17 +23,13 @@
 #include "app/run_directory.h"
 #include "policy/nn/hdf5_io.h"
 #include "rl/checkpoint.h"
+#include "tests/app/read_file.h"
 #include "tests/app/run_cli.h"
 
 namespace hmloco::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // Every regular file under `dir` with its size and a hash of its bytes (readable when a test
 // fails); run.lock, which names its latest owner, aside.
@@ -48,6 +44,16 @@ std::map<std::string, std::string> Snapshot(const fs::path& dir) {
     }
   }
   return files;
+}
+
+// The iteration column of a metrics.csv, row by row.
+std::vector<int> Iterations(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<int> iterations;
+  while (std::getline(in, line)) iterations.push_back(std::stoi(line.substr(0, line.find(','))));
+  return iterations;
 }
 
 // Runs the CLI and returns its exit code and what it wrote to stderr.
@@ -184,12 +190,7 @@ TEST_F(BadInput, ResumeFromASnapshotKeepsTheNewerCheckpointAndEveryRowOnce) {
   EXPECT_EQ(rl::ReadCheckpointInfo((run / "model_3.h5").string()).iteration, 3);
   EXPECT_EQ(rl::ReadCheckpointInfo((run / "checkpoint.h5").string()).iteration, 2);
   // metrics.csv: iterations 1 and 2 once each; the replaced file whole in metrics.csv.old.
-  std::ifstream in(run / "metrics.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<int> iterations;
-  while (std::getline(in, line)) iterations.push_back(std::stoi(line.substr(0, line.find(','))));
-  EXPECT_EQ(iterations, (std::vector<int>{1, 2}));
+  EXPECT_EQ(Iterations(run / "metrics.csv"), (std::vector<int>{1, 2}));
   EXPECT_EQ(ReadAll(run / "metrics.csv.old"), metrics_before);
   const std::string invocations = ReadAll(run / "invocations.txt");
   EXPECT_EQ(std::count(invocations.begin(), invocations.end(), '\n'), 2) << invocations;
@@ -206,12 +207,7 @@ TEST_F(BadInput, MetricsRowsAfterTheCheckpointAreDroppedOnResume) {
   std::ofstream(run / "metrics.csv", std::ios::app) << row2 << "3,12";
   const std::string killed = ReadAll(run / "metrics.csv");
   ASSERT_EQ(RunHmloco({"train", "--resume", run.string(), "--set", "ppo.max_iterations=2"}), 0);
-  std::ifstream in(run / "metrics.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<int> iterations;
-  while (std::getline(in, line)) iterations.push_back(std::stoi(line.substr(0, line.find(','))));
-  EXPECT_EQ(iterations, (std::vector<int>{1, 2}));
+  EXPECT_EQ(Iterations(run / "metrics.csv"), (std::vector<int>{1, 2}));
   EXPECT_EQ(ReadAll(run / "metrics.csv.old"), killed);
 }
 

@@ -20,6 +20,7 @@
 #include "app/plot/metrics_csv.h"
 #include "perception/dataset/dataset_reader.h"
 #include "rl/checkpoint.h"
+#include "tests/app/read_file.h"
 
 extern char** environ;
 
@@ -27,11 +28,6 @@ namespace hmloco::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // Starts the binary with `args` (output to log), returns its pid.
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {

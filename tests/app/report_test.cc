@@ -11,17 +11,13 @@
 #include "app/plot/canvas.h"
 #include "app/report/base64.h"
 #include "app/report/html_report.h"
+#include "tests/app/read_file.h"
 #include "tests/app/run_cli.h"
 
 namespace hmloco::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 void Write(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());

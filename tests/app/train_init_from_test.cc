@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rl/checkpoint.h"
+#include "tests/app/read_file.h"
 #include "tests/app/run_cli.h"
 
 namespace hmloco::app {
@@ -27,11 +28,6 @@ int Train(const std::string& config, const fs::path& dir, std::vector<std::strin
   args.insert(args.end(), kTiny.begin(), kTiny.end());
   args.insert(args.end(), extra.begin(), extra.end());
   return RunHmloco(args);
-}
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 class TrainInitFrom : public ::testing::Test {
