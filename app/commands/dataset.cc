@@ -16,6 +16,7 @@
 #include "app/atomic_file.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
+#include "app/format.h"
 #include "app/interrupt.h"
 #include "app/output_guard.h"
 #include "app/policy_contract.h"
@@ -69,18 +70,6 @@ class PolicyDriver : public MotionDriver {
   std::vector<char> broken_;  // (num_envs)
 };
 
-std::string Duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "--";
-  const long t = std::lround(s);
-  char buf[32];
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof(buf), "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  } else {
-    std::snprintf(buf, sizeof(buf), "%ldm%02lds", t / 60, t % 60);
-  }
-  return buf;
-}
-
 // One updating line on stderr, redrawn at most 5 times a second.
 class ProgressBar {
  public:
@@ -96,7 +85,7 @@ class ProgressBar {
     std::fprintf(stderr, "\r[%s] %3.0f%% %lld/%lld frames, %d/%d episodes, %.1f frames/s, ETA %s ",
                  bar.c_str(), 100 * frac, static_cast<long long>(p.captured),
                  static_cast<long long>(p.target_frames), p.episodes, p.target_episodes, rate,
-                 Duration(eta).c_str());
+                 FormatDuration(eta).c_str());
     if (final) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/commands/command.h"
+#include "app/format.h"
 #include "app/interrupt.h"
 #include "app/config/eds_train_config_loader.h"
 #include "app/plot/image_grid.h"
@@ -107,7 +108,7 @@ void RunPretrainAe(const PretrainAeOptions& o) {
         csv.Write(s);
         spdlog::info("epoch {}/{}  train {:.5f}  val {:.5f}{}  lr {:.2e}  {:.1f} s  ETA {}",
                      s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", s.lr,
-                     s.seconds, eds::FormatDuration(s.eta));
+                     s.seconds, FormatDuration(s.eta));
       },
       &interrupt.flag());
   if (result.interrupted) {

@@ -11,6 +11,7 @@
 #include "app/atomic_file.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
+#include "app/format.h"
 #include "app/interrupt.h"
 #include "app/metrics_log.h"
 #include "app/policy_contract.h"
@@ -33,29 +34,6 @@ struct TrainOptions {
   std::string init_from;
   bool overwrite = false;
 };
-
-std::string FormatDuration(double seconds) {
-  const int s = static_cast<int>(seconds);
-  char text[32];
-  if (s >= 3600) {
-    std::snprintf(text, sizeof(text), "%dh%02dm", s / 3600, (s / 60) % 60);
-  } else {
-    std::snprintf(text, sizeof(text), "%dm%02ds", s / 60, s % 60);
-  }
-  return text;
-}
-
-std::string FormatCount(double n) {
-  char text[32];
-  if (n >= 1e6) {
-    std::snprintf(text, sizeof(text), "%.2fM", n / 1e6);
-  } else if (n >= 1e3) {
-    std::snprintf(text, sizeof(text), "%.1fk", n / 1e3);
-  } else {
-    std::snprintf(text, sizeof(text), "%.0f", n);
-  }
-  return text;
-}
 
 // --resume takes a run directory or one of its model_<iteration>.h5 snapshots.
 struct ResumePoint {

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/commands/command.h"
+#include "app/format.h"
 #include "app/interrupt.h"
 #include "app/config/eds_train_config_loader.h"
 #include "app/run_directory.h"
@@ -109,7 +110,7 @@ void RunTrainEds(const TrainEdsOptions& o) {
         "epoch {}/{}  train {:.3e}  val {:.3e}{}  MAE {:.2f} cm  RMSE {:.2f} cm  "
         "lr {:.2e}  {:.1f} s  ETA {}",
         s.epoch, s.epochs, s.train_loss, s.val_loss, s.best ? " *" : "  ", 100 * s.val_mae,
-        100 * s.val_rmse, s.lr, s.seconds, eds::FormatDuration(s.eta));
+        100 * s.val_rmse, s.lr, s.seconds, FormatDuration(s.eta));
   };
   // Ctrl-C ends training after the current batch; that epoch is validated, the best file kept.
   InterruptScope interrupt;

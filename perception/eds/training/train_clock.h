@@ -1,13 +1,10 @@
 // Shared pieces of the two trainers' epoch loops: the OpenMP thread count for the run, and the
-// wall clock behind each epoch's seconds / elapsed / ETA, and its formatting.
+// wall clock behind each epoch's seconds / elapsed / ETA (app/format.h prints them).
 #pragma once
 
 #include <omp.h>
 
 #include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <string>
 
 #include "perception/eds/training/epoch_log.h"
 
@@ -43,18 +40,5 @@ class TrainClock {
  private:
   Clock::time_point start_, epoch_start_;
 };
-
-// "1m05s" / "2h03m"; "--" for a negative or non-finite time.
-inline std::string FormatDuration(double s) {
-  if (!std::isfinite(s) || s < 0) return "--";
-  const long t = std::lround(s);
-  char buf[32];
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof(buf), "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  } else {
-    std::snprintf(buf, sizeof(buf), "%ldm%02lds", t / 60, t % 60);
-  }
-  return buf;
-}
 
 }  // namespace hmloco::eds
