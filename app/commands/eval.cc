@@ -108,6 +108,12 @@ void RunEval(const EvalOptions& o) {
                    s["ang_vel_error"]["mean"].get<double>());
     }
   }
+  // The checkpoint's config keeps the training's observation noise: say so, as eval.json does.
+  spdlog::info("observation noise {} (the policy group's noise as trained; "
+               "--set observations.policy.noise={} to evaluate {})",
+               config.env.policy_obs.noise ? "on" : "off",
+               config.env.policy_obs.noise ? "false" : "true",
+               config.env.policy_obs.noise ? "without it" : "with it");
   spdlog::info("eval: {}", run.File("eval.json"));
 }
 
