@@ -24,7 +24,7 @@ build/hmloco render --checkpoint assets/policies/flat_walk.h5 --out "$shipped/fl
 # A pyramid slope rising 0.3 on a one-tile map (renders fast), where the terrain walker climbs
 # (5 % falls; on 15 cm stairs it still falls, docs/results.md).
 slope=(--set terrain.types=[slope_up] --set terrain.num_levels=1 --set terrain.slope_rise_min=0.3
-       --set terrain.slope_rise_max=0.3 --set terrain.curriculum=false)
+       --set terrain.slope_rise_max=0.3 --set terrain.curriculum=false --set "terrain.type_shares=[]")
 build/hmloco eval --checkpoint assets/policies/terrain_walk.h5 --episodes 20 \
   --out "$shipped/terrain_walk_slope" "${slope[@]}"
 build/hmloco render --checkpoint assets/policies/terrain_walk.h5 --out "$shipped/terrain_walk.mp4" \

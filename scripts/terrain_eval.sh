@@ -20,7 +20,7 @@ declare -A suite=(
 )
 order=(stairs_up_15cm stairs_down_15cm slope_up_0.3 slope_down_0.3 boxes_15cm rough_8cm flat_tiles)
 for name in "${order[@]}"; do
-  sets=(--set terrain.mode=curriculum --set terrain.curriculum=false)
+  sets=(--set terrain.mode=curriculum --set terrain.curriculum=false --set "terrain.type_shares=[]")
   for kv in ${suite[$name]}; do sets+=(--set "$kv"); done
   build/hmloco eval --checkpoint "$policy" --episodes "$episodes" --out "$out/$name" \
     "${sets[@]}" "$@" > /dev/null 2> "$out.$name.log" || { cat "$out.$name.log"; exit 1; }

@@ -83,7 +83,8 @@ void Validate(const TerrainConfig& c) {
     if (c.type_shares.size() != c.types.size()) {
       throw ConfigError("terrain.type_shares",
                         "has " + std::to_string(c.type_shares.size()) + " entries for " +
-                            std::to_string(c.types.size()) + " terrain.types");
+                            std::to_string(c.types.size()) +
+                            " terrain.types (one share per type, or [] for equal shares)");
     }
     int total = 0;
     for (int share : c.type_shares) {
