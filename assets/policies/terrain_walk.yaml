@@ -1,7 +1,5 @@
-# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain.yaml
-# resolved, started with --init-from assets/policies/flat_walk.h5, stopped by Ctrl-C at iteration 2854
-# (111.7 min, 17.5M env steps) of ppo.max_iterations 3000. docs/benchmarks.md has the run.
-# resolved configuration (configs/train/terrain.yaml with defaults and --set)
+# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage2.yaml
+# resolved, warm-started from terrain_walk_stage1.h5 (docs/benchmarks.md: 'Terrain walker, stage 2').
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
@@ -46,6 +44,7 @@ sim:
   ls_iterations: 10
   solver: newton
   cone: pyramidal
+  analytic_sphere_hfield: true
 terrain:
   mode: curriculum
   types: [flat, slope_up, slope_down, rough, stairs_up, stairs_down, boxes]
@@ -56,6 +55,7 @@ terrain:
   seed: 1
   curriculum: true
   max_init_level: 2
+  type_shares: [1, 1, 1, 1, 2, 2, 2]
 heightmap:
   enabled: true
   source: ground_truth
@@ -136,7 +136,7 @@ observations:
       - {name: joint_pos_rel, noise: 0.01}
       - {name: joint_vel, scale: 0.05, noise: 1.5}
       - {name: last_action}
-      - {name: heightmap}
+      - {name: heightmap, scale: 5.0}
   critic:
     history: 1
     noise: false
@@ -149,7 +149,7 @@ observations:
       - {name: joint_pos_rel}
       - {name: joint_vel, scale: 0.05}
       - {name: last_action}
-      - {name: heightmap_gt}
+      - {name: heightmap_gt, scale: 5.0}
 terminations:
   illegal_contact_bodies: [pelvis, torso_link]
   min_base_height: 0.3
@@ -171,8 +171,9 @@ ppo:
   entropy_coef: 0.003
   gamma: 0.99
   lam: 0.95
-  max_iterations: 3000
+  max_iterations: 6000
 runner:
-  name: terrain
+  name: terrain_stage2
   save_interval: 100
-  seed: 1
+  seed: 2
+  max_wall_clock_s: 6300

@@ -3,7 +3,8 @@
 # 165-point ground-truth heightmap, warm-started from the shipped walker so that it starts out
 # walking (its heightmap columns start at zero):
 #   hmloco train --config configs/train/terrain.yaml --init-from assets/policies/flat_walk.h5
-# docs/benchmarks.md has the run that produced assets/policies/terrain_walk.h5.
+# docs/benchmarks.md has the run that produced assets/policies/terrain_walk_stage1.h5 (stage 1 of
+# the shipped terrain_walk.h5; stage 2 is configs/train/terrain_stage2.yaml).
 defaults: [flat.yaml]
 
 terrain:
