@@ -229,13 +229,31 @@ void VecEnv::ResetEnv(int env) {
   if (heightmap_source_) heightmap_source_->Reset(env);
 }
 
+std::vector<int> VecEnv::CurriculumLevels() const {
+  if (!curriculum_->enabled()) return {};
+  std::vector<int> levels(spec_.num_envs);
+  for (int i = 0; i < spec_.num_envs; ++i) levels[i] = curriculum_->level(i);
+  return levels;
+}
+
+void VecEnv::SetCurriculumLevels(const std::vector<int>& levels) {
+  if (!curriculum_->enabled() || levels.empty()) return;
+  if (static_cast<int>(levels.size()) != spec_.num_envs) {
+    throw std::runtime_error("curriculum levels for " + std::to_string(levels.size()) +
+                             " envs, the env has " + std::to_string(spec_.num_envs));
+  }
+  restored_levels_ = levels;
+}
+
 void VecEnv::Reset() {
   episode_stats_.Clear();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (int i = 0; i < spec_.num_envs; ++i) {
-    curriculum_->Init(i, &slots_[i].rng);
+    curriculum_->Init(i, &slots_[i].rng);  // draws from the env's stream either way
+    if (!restored_levels_.empty()) curriculum_->SetLevel(i, restored_levels_[i]);
     ResetEnv(i);
   }
+  restored_levels_.clear();
   dones_.setZero();
   time_outs_.setZero();
   rewards_buf_.setZero();

@@ -97,6 +97,9 @@ class VecEnv : public VecEnvInterface {
   const Eigen::VectorXf& time_outs() const override { return time_outs_; }
   EpisodeStats& episode_stats() override { return episode_stats_; }
   double mean_terrain_level() const override { return curriculum_->MeanLevel(); }
+  std::vector<int> CurriculumLevels() const override;
+  // Throws std::runtime_error when `levels` is not one level per env.
+  void SetCurriculumLevels(const std::vector<int>& levels) override;
   // "level/<type>": mean curriculum level of the envs on each terrain type (curriculum maps).
   std::vector<std::string> gauge_names() const override;
   void ReadGauges(std::vector<double>* values) const override;
@@ -143,6 +146,7 @@ class VecEnv : public VecEnvInterface {
   std::unique_ptr<RewardManager> rewards_;
   std::unique_ptr<CommandSampler> commands_;
   std::unique_ptr<TerrainCurriculum> curriculum_;
+  std::vector<int> restored_levels_;  // (num_envs) from a checkpoint, used by the next Reset()
   std::unique_ptr<ObservationGroup> policy_group_, critic_group_;
   HeightmapContext heightmap_context_;
   std::unique_ptr<HeightmapSource> heightmap_source_;  // null when no policy heightmap

@@ -50,6 +50,11 @@ class VecEnvInterface {
   virtual EpisodeStats& episode_stats() = 0;
   // Mean terrain level over envs (0 when there is no curriculum).
   virtual double mean_terrain_level() const { return 0.0; }
+  // State that outlives episodes and belongs in a training checkpoint: each env's terrain
+  // curriculum level (empty without a curriculum). SetCurriculumLevels applies from the next
+  // Reset(), so a resumed run continues at the levels it had reached.
+  virtual std::vector<int> CurriculumLevels() const { return {}; }
+  virtual void SetCurriculumLevels(const std::vector<int>& levels) {}
   // Named values read once per iteration for the metrics (e.g. "level/stairs_up"); the names are
   // fixed for the env's lifetime and ReadGauges fills one value per name.
   virtual std::vector<std::string> gauge_names() const { return {}; }

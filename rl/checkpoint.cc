@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -222,6 +223,13 @@ CheckpointInfo ReadInfoFrom(const H5::H5File& file, const std::string& path) {
   info.config_text = nn::ReadStringAttribute(file, "config", path);
   info.code_version = nn::ReadStringAttribute(file, "code_version", path);
   info.contract = ReadContract(file, path);
+  if (file.nameExists("env") && file.openGroup("env").nameExists("curriculum_levels")) {
+    const Eigen::VectorXd levels =
+        nn::ReadVector<double>(file.openGroup("env"), "curriculum_levels", path);
+    for (Eigen::Index i = 0; i < levels.size(); ++i) {
+      info.curriculum_levels.push_back(static_cast<int>(std::lround(levels[i])));
+    }
+  }
   return info;
 }
 
@@ -346,6 +354,14 @@ void SaveCheckpoint(const std::string& path, ActorCritic& actor_critic, Ppo* ppo
       nn::WriteStringAttribute(file, "config", info.config_text);
       nn::WriteStringAttribute(file, "code_version", info.code_version);
       WritePolicy(file, actor_critic);
+      if (!info.curriculum_levels.empty()) {
+        H5::Group env = nn::OpenOrCreateGroup(file, "env");
+        Eigen::VectorXd levels(info.curriculum_levels.size());
+        for (size_t i = 0; i < info.curriculum_levels.size(); ++i) {
+          levels[i] = info.curriculum_levels[i];
+        }
+        nn::WriteVector(env, "curriculum_levels", levels);
+      }
       if (ppo) {
         H5::Group opt = nn::OpenOrCreateGroup(file, "optimizer");
         nn::SaveOptimizerState(opt, ppo->optimizer());
@@ -422,6 +438,7 @@ void SaveRunnerCheckpoint(const std::string& path, OnPolicyRunner& runner,
   info.config_text = config_text;
   info.code_version = code_version;
   info.contract = contract;
+  info.curriculum_levels = runner.env().CurriculumLevels();
   SaveCheckpoint(path, runner.actor_critic(), &runner.ppo(), info);
 }
 
@@ -433,6 +450,11 @@ CheckpointInfo LoadRunnerCheckpoint(const std::string& path, OnPolicyRunner* run
     std::istringstream rng(info.rng_state);
     rng >> runner->rng();
     if (rng.fail()) Fail(path, "rng_state is not a std::mt19937_64 state");
+  }
+  try {
+    runner->env().SetCurriculumLevels(info.curriculum_levels);
+  } catch (const std::runtime_error& e) {
+    Fail(path, std::string("env/curriculum_levels: ") + e.what());
   }
   return info;
 }

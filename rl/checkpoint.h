@@ -68,6 +68,7 @@ struct CheckpointInfo {
   std::string config_text;  // the resolved config, as the app prints it
   std::string code_version;
   CheckpointContract contract;
+  std::vector<int> curriculum_levels;  // (num_envs) the env's terrain levels; empty: none
 };
 
 // The architecture stored under /policy, enough to construct the ActorCritic before loading.

@@ -24,7 +24,8 @@ void AddExportPolicyCommand(CLI::App& app) {
     RequireDistinctFiles({"--out", *out}, {{"--checkpoint", *checkpoint}});
     rl::CheckpointInfo info;
     std::unique_ptr<ActorCritic> policy = rl::LoadPolicy(*checkpoint, &info);
-    info.rng_state.clear();  // only a resumed run would use it
+    info.rng_state.clear();  // only a resumed run would use these
+    info.curriculum_levels.clear();
     rl::SaveCheckpoint(*out, *policy, /*ppo=*/nullptr, info);
     std::cout << *out << " (" << std::filesystem::file_size(*out) << " bytes, iteration "
               << info.iteration << ", " << info.total_env_steps << " env steps)\n";

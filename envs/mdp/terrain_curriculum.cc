@@ -43,6 +43,10 @@ void TerrainCurriculum::Init(int env, Rng* rng) {
                           : rng->UniformInt(terrain_.num_levels());
 }
 
+void TerrainCurriculum::SetLevel(int env, int level) {
+  levels_[env] = std::clamp(level, 0, terrain_.num_levels() - 1);
+}
+
 void TerrainCurriculum::Update(int env, double distance, double command_speed,
                                double episode_length_s, Rng* rng) {
   if (!enabled_) return;

@@ -19,6 +19,9 @@ class TerrainCurriculum {
   int column(int env) const { return columns_[env]; }
   // Initial level, drawn from 0..max_init_level with env's rng.
   void Init(int env, Rng* rng);
+  // A level carried over from a checkpoint, clamped to the map's levels.
+  void SetLevel(int env, int level);
+  bool enabled() const { return enabled_; }
   // Updates env's level from the distance walked and the commanded speed of its last episode.
   void Update(int env, double distance, double command_speed, double episode_length_s, Rng* rng);
   double MeanLevel() const;

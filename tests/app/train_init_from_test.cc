@@ -51,6 +51,8 @@ TEST_F(TrainInitFrom, BlindFlatPolicyStartsTheHeightmapRecipe) {
   const std::string log = ReadAll(dir_ / "terrain" / "log.txt");
   EXPECT_NE(log.find("zero-initialised heightmap"), std::string::npos) << log;
 
+  // The checkpoint carries each env's curriculum level, for a resume to continue from.
+  EXPECT_EQ(info.curriculum_levels.size(), 4u);
   // A resume of the warm-started run keeps saying where it came from.
   ASSERT_EQ(RunHmloco({"train", "--resume", (dir_ / "terrain").string(), "--set",
                        "ppo.max_iterations=2"}),

@@ -208,6 +208,36 @@ TEST(VecEnvRegistrySweep, EveryTerrainTypeAsTheOnlyColumn) {
   }
 }
 
+// The curriculum levels a checkpoint carries: read back as set, applied from the next Reset()
+// (robots spawn on the tiles of those levels), clamped to the map; wrong sizes are errors.
+TEST(VecEnvCurriculum, LevelsSetBeforeResetAreWhereTheRobotsSpawn) {
+  EnvConfig config = SmallEnvConfig();
+  config.num_envs = 3;
+  config.terrain.types = {"flat", "rough"};
+  config.terrain.num_levels = 4;
+  config.terrain.max_init_level = 0;  // every fresh start at level 0
+  VecEnv env(config);
+  env.Reset();
+  EXPECT_EQ(env.CurriculumLevels(), (std::vector<int>{0, 0, 0}));
+  env.SetCurriculumLevels({3, 1, 9});
+  EXPECT_EQ(env.CurriculumLevels(), (std::vector<int>{0, 0, 0}));  // until the next Reset
+  env.Reset();
+  EXPECT_EQ(env.CurriculumLevels(), (std::vector<int>{3, 1, 3}));  // 9 clamped to the top
+  for (int i = 0; i < env.num_envs(); ++i) {
+    int level = -1, column = -1;
+    const Eigen::Vector3d p = env.state(i).base_pos_w;
+    ASSERT_TRUE(env.terrain().TileAt(p.x(), p.y(), &level, &column));
+    EXPECT_EQ(level, env.curriculum().level(i));
+  }
+  env.Reset();  // applied once: a later Reset draws fresh start levels again
+  EXPECT_EQ(env.CurriculumLevels(), (std::vector<int>{0, 0, 0}));
+  EXPECT_THROW(env.SetCurriculumLevels({1, 2}), std::runtime_error);
+  // Without a curriculum there is nothing to carry.
+  config.terrain.curriculum = false;
+  VecEnv fixed(config);
+  EXPECT_TRUE(fixed.CurriculumLevels().empty());
+}
+
 TEST(VecEnvRegistrySweep, EveryRewardTermAtOnceAndAlone) {
   const auto& registry = RewardRegistry();
   ASSERT_GE(registry.size(), 17u);
