@@ -17,6 +17,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "app/atomic_file.h"
 #include "app/checkpoint_config.h"
@@ -112,12 +113,22 @@ std::map<std::string, std::vector<double>> ResolveLevels(const RobustnessOptions
   return levels;
 }
 
-plot::Panel LevelPanel(const nlohmann::json& kinds, const std::string& title,
+// The kinds whose level is a length (m); the others are per-cell probabilities.
+bool LevelInMetres(const std::string& kind) {
+  return kind == "gaussian" || kind == "offset" || kind == "drift";
+}
+
+// One panel of `key` against the level for the kinds of one unit (metres or probability), so a
+// 0-5 cm axis is not squeezed by a 0-0.5 probability one. Colours follow the kind's order.
+plot::Panel LevelPanel(const nlohmann::json& kinds, bool metres, const std::string& title,
                        const std::string& y_label, const std::string& key) {
-  plot::Panel panel{title, "noise level (m or probability)", y_label, {}, 0.0};
-  int index = 0;
+  plot::Panel panel{title + (metres ? " (std / offset in m)" : " (per-cell probability)"),
+                    metres ? "noise level (m)" : "noise level (probability)", y_label, {}, 0.0};
+  int index = -1;
   for (const auto& [kind, rows] : kinds.items()) {
-    plot::Series series{kind, plot::SeriesColor(index++), {}, {}};
+    ++index;
+    if (LevelInMetres(kind) != metres) continue;
+    plot::Series series{kind, plot::SeriesColor(index), {}, {}};
     for (const auto& row : rows) {
       series.x.push_back(row["level"].get<double>());
       const auto& v = row["all"][key];
@@ -179,11 +190,17 @@ void RunRobustness(const RobustnessOptions& o) {
   plot::LineFigureOptions figure;
   figure.title = "heightmap noise robustness: " + o.checkpoint;
   figure.columns = 3;
-  plot::RenderLineFigure({LevelPanel(kinds, "fall rate", "share of episodes", "fall_rate"),
-                          LevelPanel(kinds, "linear velocity error", "m/s", "lin_vel_error"),
-                          LevelPanel(kinds, "angular velocity error", "rad/s", "ang_vel_error")},
-                         figure)
-      .SavePng(run.File("robustness.png"));
+  std::vector<plot::Panel> panels;
+  for (bool metres : {true, false}) {
+    bool any = false;
+    for (const auto& [kind, rows] : kinds.items()) any = any || LevelInMetres(kind) == metres;
+    if (!any) continue;
+    panels.push_back(LevelPanel(kinds, metres, "fall rate", "share of episodes", "fall_rate"));
+    panels.push_back(LevelPanel(kinds, metres, "linear velocity error", "m/s", "lin_vel_error"));
+    panels.push_back(LevelPanel(kinds, metres, "angular velocity error", "rad/s",
+                                "ang_vel_error"));
+  }
+  plot::RenderLineFigure(panels, figure).SavePng(run.File("robustness.png"));
   if (o.json) std::cout << result.dump(2) << std::endl;
   spdlog::info("robustness: {} and robustness.png", run.File("robustness.json"));
 }
