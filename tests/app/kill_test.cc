@@ -56,6 +56,14 @@ bool KillAfter(pid_t pid, std::chrono::milliseconds delay) {
   return alive && WIFSIGNALED(status);
 }
 
+// Waits (up to 60 s, so a loaded machine does not fail the test) until `path` exists.
+void WaitFor(const fs::path& path) {
+  for (int i = 0; i < 6000 && !fs::exists(path); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(fs::exists(path)) << path << " did not appear within 60 s";
+}
+
 int Wait(pid_t pid) {
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -100,7 +108,10 @@ TEST_F(KillTest, KilledTrainingKeepsLoadableCheckpointsAndEveryIterationOnce) {
               "--run-dir", run.string(), "--overwrite", "--set", "ppo.max_iterations=100000"};
       args.insert(args.end(), kTinyTrain.begin(), kTinyTrain.end());
     }
-    kills += KillAfter(Spawn(args, dir_ / "train.log"), std::chrono::milliseconds(delay_ms(rng)));
+    const bool first = args[1] != "--resume";
+    const pid_t pid = Spawn(args, dir_ / "train.log");
+    if (first) WaitFor(run / "checkpoint.h5");  // kill mid-training, not mid-start-up
+    kills += KillAfter(pid, std::chrono::milliseconds(delay_ms(rng)));
     if (!fs::exists(run / "checkpoint.h5")) continue;  // killed before the first save
     const int saved = rl::ReadCheckpointInfo((run / "checkpoint.h5").string()).iteration;
     EXPECT_GE(saved, 1);
@@ -138,8 +149,11 @@ TEST_F(KillTest, KilledRecordingLeavesTheExistingDatasetWhole) {
   ASSERT_FALSE(before.empty());
   std::vector<std::string> longer = small;
   longer.insert(longer.end(), {"--samples", "100000"});
-  for (int delay : {300, 900}) {
-    EXPECT_TRUE(KillAfter(Spawn(longer, dir_ / "dataset.log"), std::chrono::milliseconds(delay)));
+  for (int delay : {100, 600}) {
+    fs::remove(out.string() + ".tmp");  // the previous trial's cut recording
+    const pid_t pid = Spawn(longer, dir_ / "dataset.log");
+    WaitFor(fs::path(out.string() + ".tmp"));  // recording has begun
+    EXPECT_TRUE(KillAfter(pid, std::chrono::milliseconds(delay)));
     EXPECT_EQ(ReadAll(out), before) << "the existing dataset changed";
     EXPECT_NO_THROW(DatasetReader reader(out.string()));
   }
