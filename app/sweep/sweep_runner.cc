@@ -1,10 +1,6 @@
 #include "app/sweep/sweep_runner.h"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -18,10 +14,9 @@
 #include <thread>
 
 #include "app/atomic_file.h"
+#include "app/child_process.h"
 #include "app/plot/line_chart.h"
 #include "app/plot/metrics_csv.h"
-
-extern char** environ;
 
 namespace hmloco::app {
 namespace {
@@ -83,30 +78,6 @@ std::string CommandLine(const std::string& binary, const std::vector<std::string
   return line;
 }
 
-// Runs binary ARGS with stdout and stderr appended to `log`; returns the exit status (or
-// 128 + signal).
-int Spawn(const std::string& binary, const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> all = {binary};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return 127;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
 std::string Tail(const fs::path& log, size_t lines) {
   std::ifstream in(log);
   std::vector<std::string> all;
@@ -166,14 +137,14 @@ void RunOne(const SweepSpec& spec, const SweepRun& run, const SweepOptions& o) {
   const std::string binary = Binary(o);
   // A resumed sweep retrains an unfinished run from scratch: its train/ is not a run to resume.
   fs::remove_all(dir / "train");
-  if (const int code = Spawn(binary, TrainArgs(spec, run, o), log); code != 0) {
+  if (const int code = WaitProcess(StartProcess(binary, TrainArgs(spec, run, o), log)); code != 0) {
     fail("train", code);
     return;
   }
   result["training"] = TrainingSummary(dir / "train" / "metrics.csv");
   nlohmann::json evals = nlohmann::json::object();
   for (const SuiteEntry& entry : spec.suite) {
-    if (const int code = Spawn(binary, EvalArgs(spec, run, entry, o), log); code != 0) {
+    if (const int code = WaitProcess(StartProcess(binary, EvalArgs(spec, run, entry, o), log)); code != 0) {
       fail("eval " + entry.name, code);
       return;
     }

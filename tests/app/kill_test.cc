@@ -2,10 +2,8 @@
 // mid-training (then resumed and killed again) and mid-recording over an existing dataset; after
 // every kill the checkpoint and snapshots load, metrics.csv reads with every iteration once, and
 // the existing dataset is byte for byte as it was.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,12 +15,11 @@
 #include <thread>
 #include <vector>
 
+#include "app/child_process.h"
 #include "app/plot/metrics_csv.h"
 #include "perception/dataset/dataset_reader.h"
 #include "rl/checkpoint.h"
 #include "tests/app/read_file.h"
-
-extern char** environ;
 
 namespace hmloco::app {
 namespace {
@@ -31,19 +28,9 @@ namespace fs = std::filesystem;
 
 // Starts the binary with `args` (output to log), returns its pid.
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> all = {HMLOCO_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
   setenv("OMP_WAIT_POLICY", "passive", 0);
-  EXPECT_EQ(posix_spawn(&pid, HMLOCO_BINARY, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = StartProcess(HMLOCO_BINARY, args, log);
+  EXPECT_GE(pid, 0) << HMLOCO_BINARY;
   return pid;
 }
 
@@ -62,12 +49,6 @@ void WaitFor(const fs::path& path) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_TRUE(fs::exists(path)) << path << " did not appear within 60 s";
-}
-
-int Wait(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // Every iteration in metrics.csv once, in order; returns the last.
@@ -127,7 +108,7 @@ TEST_F(KillTest, KilledTrainingKeepsLoadableCheckpointsAndEveryIterationOnce) {
   ASSERT_TRUE(fs::exists(run / "checkpoint.h5")) << ReadAll(dir_ / "train.log");
   // A last resume runs to its end: one more iteration, every row once.
   const int saved = rl::ReadCheckpointInfo((run / "checkpoint.h5").string()).iteration;
-  ASSERT_EQ(Wait(Spawn({"train", "--resume", run.string(), "--set",
+  ASSERT_EQ(WaitProcess(Spawn({"train", "--resume", run.string(), "--set",
                         "ppo.max_iterations=" + std::to_string(saved + 1)},
                        dir_ / "train.log")),
             0)
@@ -144,7 +125,7 @@ TEST_F(KillTest, KilledRecordingLeavesTheExistingDatasetWhole) {
       "sensors.lidar.points_per_frame=500", "--set", "dataset.sequence_length=4"};
   std::vector<std::string> first = small;
   first.insert(first.end(), {"--samples", "8"});
-  ASSERT_EQ(Wait(Spawn(first, dir_ / "dataset.log")), 0) << ReadAll(dir_ / "dataset.log");
+  ASSERT_EQ(WaitProcess(Spawn(first, dir_ / "dataset.log")), 0) << ReadAll(dir_ / "dataset.log");
   const std::string before = ReadAll(out);
   ASSERT_FALSE(before.empty());
   std::vector<std::string> longer = small;
