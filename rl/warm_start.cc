@@ -68,11 +68,14 @@ struct ColumnMap {
 ColumnMap MapColumns(const std::vector<Slice>& source, const std::vector<Slice>& target,
                      const std::map<std::string, double>& source_scales,
                      const std::map<std::string, double>& target_scales, int target_dim,
-                     WarmStartGroupReport* report) {
+                     const std::vector<std::string>& reset_terms, WarmStartGroupReport* report) {
   ColumnMap map{std::vector<int>(target_dim, -1), std::vector<double>(target_dim, 1.0)};
   for (const Slice& t : target) {
     const Slice* match = nullptr;
+    const bool reset =
+        std::find(reset_terms.begin(), reset_terms.end(), t.name) != reset_terms.end();
     for (const Slice& s : source) {
+      if (reset) break;
       if (s.name == t.name && s.size == t.size) match = &s;
     }
     if (!match) {
@@ -166,7 +169,8 @@ std::string WarmStartReport::Summary() const {
 }
 
 WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract& target_contract,
-                               const std::string& target_description, ActorCritic* target) {
+                               const std::string& target_description, ActorCritic* target,
+                               const std::vector<std::string>& reset_terms) {
   CheckpointInfo info;
   std::unique_ptr<ActorCritic> source = LoadPolicy(path, &info);
   const CheckpointContract& source_contract = info.contract;
@@ -195,6 +199,7 @@ WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract
   WarmStartReport report;
   report.source = path;
   std::map<std::string, ColumnMap> first_layer_columns;  // param name -> column map
+  std::vector<std::string> known_terms;  // both groups of both policies, for the reset check
   for (const auto& [group, param, dim_source, dim_target] :
        {std::tuple{std::string("policy"), std::string("actor.0.weight"), source->actor_obs_dim(),
                    target->actor_obs_dim()},
@@ -207,8 +212,17 @@ WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract
     WarmStartGroupReport g{group, {}, {}, {}};
     first_layer_columns[param] =
         MapColumns(from_slices, to_slices, ReadTermScales(source_contract, group),
-                   ReadTermScales(target_contract, group), dim_target, &g);
+                   ReadTermScales(target_contract, group), dim_target, reset_terms, &g);
     report.groups.push_back(std::move(g));
+    for (const Slice& s : to_slices) known_terms.push_back(s.name);
+    for (const Slice& s : from_slices) known_terms.push_back(s.name);
+  }
+  // A reset term neither policy has is a typo (one only the file has is dropped anyway).
+  for (const std::string& term : reset_terms) {
+    if (std::find(known_terms.begin(), known_terms.end(), term) == known_terms.end()) {
+      throw std::runtime_error(both + ": --init-zero " + term +
+                               ": no observation term of that name in either policy");
+    }
   }
 
   std::map<std::string, nn::Param> source_params;

@@ -13,6 +13,8 @@
 //     match; a hidden size or action size that differs is an error naming both files;
 //   - normalizer statistics follow the same column mapping (new columns: mean 0, var 1).
 // The joint order (the action) must be the same. Optimizer state and counters are not touched.
+// `reset_terms` (hmloco train --init-zero) start at zero even where the file has them: a study
+// that varies a term (the heightmap grid) starts every variant without the trained one.
 #pragma once
 
 #include <string>
@@ -28,7 +30,7 @@ namespace hmloco::rl {
 struct WarmStartGroupReport {
   std::string group;                // "policy" (the actor) or "critic"
   std::vector<std::string> copied;  // slices whose columns came from the file
-  std::vector<std::string> zeroed;  // slices that start at zero
+  std::vector<std::string> zeroed;  // slices that start at zero (new, resized or reset)
   std::vector<std::pair<std::string, double>> rescaled;  // copied slices, weight factor
 };
 
@@ -42,8 +44,10 @@ struct WarmStartReport {
 // policy in `path`. `target_description` names the target in errors (e.g. the config file).
 // Throws std::runtime_error naming the file (and the target) and the field on any mismatch
 // that cannot be mapped: another joint order or action size, other hidden sizes or activation,
-// normalization on in one and off in the other, a contract without observation slices.
+// normalization on in one and off in the other, a contract without observation slices, a
+// reset term that neither policy has.
 WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract& target_contract,
-                               const std::string& target_description, ActorCritic* target);
+                               const std::string& target_description, ActorCritic* target,
+                               const std::vector<std::string>& reset_terms = {});
 
 }  // namespace hmloco::rl

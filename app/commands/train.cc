@@ -32,6 +32,7 @@ struct TrainOptions {
   std::string run_dir;
   std::string resume;
   std::string init_from;
+  std::vector<std::string> init_zero;  // terms whose columns start at zero anyway
   bool overwrite = false;
 };
 
@@ -71,6 +72,9 @@ void RunTrain(const TrainOptions& o) {
   if (!o.resume.empty() && !o.init_from.empty()) {
     throw std::runtime_error("--resume continues a run and --init-from starts a new one: give one");
   }
+  if (!o.init_zero.empty() && o.init_from.empty()) {
+    throw std::runtime_error("--init-zero applies to --init-from: give the policy to start from");
+  }
   if (!o.resume.empty() && (!o.run_dir.empty() || o.overwrite)) {
     throw std::runtime_error("--resume names its run directory: --run-dir and --overwrite do not "
                              "apply");
@@ -106,8 +110,9 @@ void RunTrain(const TrainOptions& o) {
     if (!fs::exists(o.init_from)) throw std::runtime_error(o.init_from + ": no such file");
     const std::string target = o.config.config.empty() ? "the train config" : o.config.config;
     warm_start_summary = rl::InitFromPolicy(o.init_from, contract, target,
-                                            &runner.actor_critic()).Summary();
+                                            &runner.actor_critic(), o.init_zero).Summary();
     contract.SetString("init_from", o.init_from);
+    if (!o.init_zero.empty()) contract.SetStrings("init_zero", o.init_zero);
   }
   // The directory's lock first: a second process on it fails here, before reading or writing.
   const RunDirectory run =
@@ -143,6 +148,9 @@ void RunTrain(const TrainOptions& o) {
     // A run started with --init-from keeps saying so.
     if (resumed.contract.Has("init_from")) {
       contract.SetString("init_from", resumed.contract.GetString("init_from"));
+    }
+    if (resumed.contract.Has("init_zero")) {
+      contract.SetStrings("init_zero", resumed.contract.GetStrings("init_zero"));
     }
     runner.set_max_iterations(config.ppo.max_iterations);
   }
@@ -216,6 +224,10 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--init-from", o->init_from,
                   "start from this policy's weights (checkpoint or export); observation terms "
                   "it lacks start at zero");
+  cmd->add_option("--init-zero", o->init_zero,
+                  "with --init-from: these observation terms start at zero too (e.g. "
+                  "heightmap,heightmap_gt, so a grid study starts every variant alike)")
+      ->delimiter(',');
   cmd->callback([o]() { RunTrain(*o); });
 }
 

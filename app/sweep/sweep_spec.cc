@@ -78,13 +78,18 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   }
   if (!root.IsMap()) throw ConfigFileError(path + ": the top level must be a mapping");
   CheckKnown(root, path, "",
-             {"base", "init_from", "budget", "seeds", "grid", "variants", "set", "eval"});
+             {"base", "init_from", "init_zero", "budget", "seeds", "grid", "variants", "set", "eval"});
   SweepSpec spec;
   spec.file = path;
   if (!root["base"]) Fail(path, "base", "the base train config is required");
   spec.base = ResolvePath(path, root["base"], "base");
   if (root["init_from"]) spec.init_from = ResolvePath(path, root["init_from"], "init_from");
   try {
+    if (const YAML::Node z = root["init_zero"]) {
+      if (!z.IsSequence() || z.size() == 0) Fail(path, "init_zero", "expected a non-empty list");
+      if (spec.init_from.empty()) Fail(path, "init_zero", "applies to init_from, which is not set");
+      spec.init_zero = z.as<std::vector<std::string>>();
+    }
     if (const YAML::Node b = root["budget"]) {
       CheckKnown(b, path, "budget", {"iterations", "wall_clock_s"});
       if (b["iterations"]) spec.iterations = b["iterations"].as<int>();

@@ -5,6 +5,7 @@
 //
 //   base: ../train/terrain.yaml
 //   init_from: ../../assets/policies/terrain_walk.h5     # optional (hmloco train --init-from)
+//   init_zero: [heightmap, heightmap_gt]                  # optional (hmloco train --init-zero)
 //   budget: {iterations: 300}                             # and/or wall_clock_s: 1800
 //   seeds: [1, 2]
 //   grid:
@@ -45,6 +46,7 @@ struct SweepSpec {
   std::string file;  // the sweep file
   std::string base;  // resolved path of the base train config
   std::string init_from;  // resolved path or empty
+  std::vector<std::string> init_zero;  // terms that start at zero in every variant
   int iterations = 0;      // ppo.max_iterations of every variant (0: the base config's)
   double wall_clock_s = 0;  // runner.max_wall_clock_s of every variant (0: none)
   std::vector<int> seeds = {1};

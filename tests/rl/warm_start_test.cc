@@ -81,6 +81,8 @@ Eigen::MatrixXf CopyShared(const Eigen::MatrixXf& from, const std::vector<Slice>
   return to;
 }
 
+void ExpectError(const std::function<void()>& f, const std::vector<std::string>& parts);
+
 class WarmStartTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -224,6 +226,30 @@ TEST_F(WarmStartTest, SliceOfAnotherSizeStartsAtZero) {
   const Eigen::MatrixXf& w = *target.Parameters()[0].value;  // actor.0.weight
   EXPECT_TRUE(w.rightCols(4).isZero());
   EXPECT_FALSE(w.leftCols(6).isZero());
+}
+
+TEST_F(WarmStartTest, ResetTermsStartAtZeroWhereTheFileHasThem) {
+  const std::string path = SaveSource(config_);
+  std::unique_ptr<ActorCritic> source = LoadPolicy(path);
+  ActorCritic target(Dim(src_actor_), Dim(src_critic_), 3, config_, 1);
+  const WarmStartReport report = InitFromPolicy(
+      path, Contract(src_actor_, src_critic_), "target.yaml", &target, {"joint_pos"});
+  EXPECT_EQ(report.groups[0].zeroed, (std::vector<std::string>{"joint_pos"}));
+  EXPECT_EQ(report.groups[1].zeroed, (std::vector<std::string>{"joint_pos"}));
+  const Eigen::MatrixXf& actor = *target.Parameters()[0].value;  // actor.0.weight: 9 columns
+  EXPECT_TRUE(actor.middleCols(3, 3).isZero());
+  EXPECT_EQ(actor.leftCols(3), source->Parameters()[0].value->leftCols(3));
+  EXPECT_EQ(actor.rightCols(3), source->Parameters()[0].value->rightCols(3));
+  // The reset term no longer changes the action; the others still do.
+  Eigen::MatrixXf obs = Eigen::MatrixXf::Random(Dim(src_actor_), 2);
+  const Eigen::MatrixXf before = target.ActInference(obs);
+  obs.middleRows(3, 3).setRandom();
+  EXPECT_EQ(target.ActInference(obs), before);
+  // A reset term that neither group has is a typo, not a no-op.
+  ActorCritic other(Dim(src_actor_), Dim(src_critic_), 3, config_, 1);
+  ExpectError([&] { InitFromPolicy(path, Contract(src_actor_, src_critic_), "target.yaml", &other,
+                                   {"heightmap"}); },
+              {"target.yaml", "--init-zero heightmap"});
 }
 
 TEST_F(WarmStartTest, IsIdempotentOnTheSameLayout) {
