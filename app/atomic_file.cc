@@ -19,6 +19,18 @@ void CommitTemporary(const std::string& tmp, const std::string& path) {
   }
 }
 
+PendingFile::PendingFile(std::string path)
+    : path_(std::move(path)), tmp_(TemporaryPathFor(path_)) {}
+
+PendingFile::~PendingFile() {
+  if (!committed_) std::remove(tmp_.c_str());
+}
+
+void PendingFile::Commit() {
+  CommitTemporary(tmp_, path_);
+  committed_ = true;
+}
+
 void CopyFileAtomically(const std::string& from, const std::string& to) {
   const std::string tmp = TemporaryPathFor(to);
   std::error_code ec;

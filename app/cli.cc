@@ -10,7 +10,9 @@
 
 #include "app/commands/command.h"
 #include "app/run_directory.h"
+#include "app/version.h"
 #include "envs/env_config.h"
+#include "policy/nn/hdf5_error.h"
 
 namespace hmloco::app {
 namespace {
@@ -33,6 +35,7 @@ int RunCli(int argc, char** argv) {
   // OpenMP workers on a shared host (a PPO update measured 15x slower with 2 Eigen threads).
   Eigen::setNbThreads(1);
   CLI::App app{"hmloco: terrain-aware humanoid locomotion on MuJoCo"};
+  app.set_version_flag("--version", CodeVersion());
   app.require_subcommand(1);
   AddEnvInfoCommand(app);
   AddTrainCommand(app);
@@ -64,7 +67,7 @@ int RunCli(int argc, char** argv) {
   } catch (const H5::Exception& e) {
     // HDF5's C++ exceptions are not std::exceptions; a command that lets one through still
     // gets a message instead of std::terminate.
-    spdlog::error("HDF5: {} ({})", e.getDetailMsg(), e.getFuncName());
+    spdlog::error("HDF5: {} ({})", nn::Hdf5FailureText(e), e.getFuncName());
     return 1;
   } catch (...) {
     spdlog::error("unexpected error of unknown type (a bug: please report the command line)");

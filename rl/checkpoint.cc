@@ -1,14 +1,15 @@
 #include "rl/checkpoint.h"
 
 #include <H5Cpp.h>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
+#include "policy/nn/hdf5_error.h"
+#include "policy/nn/hdf5_file_image.h"
 #include "policy/nn/hdf5_io.h"
 #include "policy/nn/optimizer_io.h"
 
@@ -177,13 +178,13 @@ CheckpointContract ReadContract(const H5::Group& root, const std::string& path) 
 }
 
 H5::H5File OpenForRead(const std::string& path) {
-  H5::Exception::dontPrint();
+  nn::CaptureHdf5Errors();
   if (access(path.c_str(), R_OK) != 0) Fail(path, "cannot read the checkpoint file");
   H5::H5File file;
   try {
     file.openFile(path, H5F_ACC_RDONLY);
   } catch (const H5::Exception& e) {
-    Fail(path, "not an HDF5 file (" + e.getDetailMsg() + ")");
+    Fail(path, "not an HDF5 file (" + nn::Hdf5FailureText(e) + ")");
   }
   if (!nn::HasAttribute(file, "format") ||
       nn::ReadStringAttribute(file, "format", path) != kFormatName) {
@@ -212,6 +213,34 @@ PolicySpec ReadPolicySpecFrom(const H5::H5File& file, const std::string& path) {
       nn::ReadIntAttribute(g, "critic_obs_normalization", path) != 0;
   spec.config.actor_hidden_dims = ReadIntVector(g, "actor_hidden_dims", path);
   spec.config.critic_hidden_dims = ReadIntVector(g, "critic_hidden_dims", path);
+  // A corrupted size would otherwise surface as an allocation failure or as a config error
+  // that does not name this file.
+  constexpr int kMaxDim = 1 << 20, kMaxWidth = 1 << 14;
+  const std::pair<const char*, int> dims[] = {{"actor_obs_dim", spec.actor_obs_dim},
+                                              {"critic_obs_dim", spec.critic_obs_dim},
+                                              {"action_dim", spec.action_dim}};
+  for (const auto& [name, dim] : dims) {
+    if (dim < 1 || dim > kMaxDim) {
+      Fail(path, std::string("policy/") + name + " is " + std::to_string(dim) + ", expected 1.." +
+                     std::to_string(kMaxDim));
+    }
+  }
+  const std::pair<const char*, const std::vector<int>*> hidden[] = {
+      {"actor_hidden_dims", &spec.config.actor_hidden_dims},
+      {"critic_hidden_dims", &spec.config.critic_hidden_dims}};
+  for (const auto& [name, widths] : hidden) {
+    for (int width : *widths) {
+      if (width < 1 || width > kMaxWidth) {
+        Fail(path, std::string("policy/") + name + " holds " + std::to_string(width) +
+                       ", expected widths 1.." + std::to_string(kMaxWidth));
+      }
+    }
+  }
+  try {
+    spec.config.Validate();
+  } catch (const std::exception& e) {  // ConfigError("policy.<field>", ...)
+    Fail(path, std::string("policy/ attributes: ") + e.what());
+  }
   return spec;
 }
 
@@ -283,13 +312,6 @@ void LoadInto(const H5::H5File& file, const std::string& path, ActorCritic* ac, 
   if (ppo) nn::LoadOptimizerState(OpenGroup(file, "optimizer", path), ppo->optimizer(), path);
 }
 
-void SyncToDisk(const std::string& path) {
-  const int fd = open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;
-  fsync(fd);
-  close(fd);
-}
-
 }  // namespace
 
 // ----- CheckpointContract -----
@@ -341,52 +363,38 @@ const std::vector<std::string>& CheckpointContract::GetStrings(const std::string
 
 void SaveCheckpoint(const std::string& path, ActorCritic& actor_critic, Ppo* ppo,
                     const CheckpointInfo& info) {
-  H5::Exception::dontPrint();
-  const std::string tmp = path + ".tmp";
-  try {
-    {
-      H5::H5File file(tmp, H5F_ACC_TRUNC);
-      nn::WriteStringAttribute(file, "format", kFormatName);
-      nn::WriteIntAttribute(file, "format_version", kCheckpointFormatVersion);
-      nn::WriteIntAttribute(file, "iteration", info.iteration);
-      nn::WriteIntAttribute(file, "total_env_steps", info.total_env_steps);
-      nn::WriteStringAttribute(file, "rng_state", info.rng_state);
-      nn::WriteStringAttribute(file, "config", info.config_text);
-      nn::WriteStringAttribute(file, "code_version", info.code_version);
-      WritePolicy(file, actor_critic);
-      if (!info.curriculum_levels.empty()) {
-        H5::Group env = nn::OpenOrCreateGroup(file, "env");
-        Eigen::VectorXd levels(info.curriculum_levels.size());
-        for (size_t i = 0; i < info.curriculum_levels.size(); ++i) {
-          levels[i] = info.curriculum_levels[i];
-        }
-        nn::WriteVector(env, "curriculum_levels", levels);
+  nn::WriteHdf5FileAtomically(path, "checkpoint", [&](H5::H5File& file) {
+    nn::WriteStringAttribute(file, "format", kFormatName);
+    nn::WriteIntAttribute(file, "format_version", kCheckpointFormatVersion);
+    nn::WriteIntAttribute(file, "iteration", info.iteration);
+    nn::WriteIntAttribute(file, "total_env_steps", info.total_env_steps);
+    nn::WriteStringAttribute(file, "rng_state", info.rng_state);
+    nn::WriteStringAttribute(file, "config", info.config_text);
+    nn::WriteStringAttribute(file, "code_version", info.code_version);
+    WritePolicy(file, actor_critic);
+    if (!info.curriculum_levels.empty()) {
+      H5::Group env = nn::OpenOrCreateGroup(file, "env");
+      Eigen::VectorXd levels(info.curriculum_levels.size());
+      for (size_t i = 0; i < info.curriculum_levels.size(); ++i) {
+        levels[i] = info.curriculum_levels[i];
       }
-      if (ppo) {
-        H5::Group opt = nn::OpenOrCreateGroup(file, "optimizer");
-        nn::SaveOptimizerState(opt, ppo->optimizer());
+      nn::WriteVector(env, "curriculum_levels", levels);
+    }
+    if (ppo) {
+      H5::Group opt = nn::OpenOrCreateGroup(file, "optimizer");
+      nn::SaveOptimizerState(opt, ppo->optimizer());
+    }
+    if (actor_critic.actor_normalizer() || actor_critic.critic_normalizer()) {
+      H5::Group norm = nn::OpenOrCreateGroup(file, "normalizer");
+      if (actor_critic.actor_normalizer()) {
+        WriteNormalizer(norm, "actor_obs", *actor_critic.actor_normalizer());
       }
-      if (actor_critic.actor_normalizer() || actor_critic.critic_normalizer()) {
-        H5::Group norm = nn::OpenOrCreateGroup(file, "normalizer");
-        if (actor_critic.actor_normalizer()) {
-          WriteNormalizer(norm, "actor_obs", *actor_critic.actor_normalizer());
-        }
-        if (actor_critic.critic_normalizer()) {
-          WriteNormalizer(norm, "critic_obs", *actor_critic.critic_normalizer());
-        }
+      if (actor_critic.critic_normalizer()) {
+        WriteNormalizer(norm, "critic_obs", *actor_critic.critic_normalizer());
       }
-      WriteContract(file, info.contract);
-      file.flush(H5F_SCOPE_GLOBAL);
-    }  // closes the file
-  } catch (const H5::Exception& e) {
-    std::remove(tmp.c_str());
-    Fail(path, "cannot write checkpoint (" + e.getDetailMsg() + ")");
-  }
-  SyncToDisk(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    Fail(path, "cannot rename " + tmp + " over the checkpoint");
-  }
+    }
+    WriteContract(file, info.contract);
+  });
 }
 
 PolicySpec ReadPolicySpec(const std::string& path) {
@@ -394,7 +402,7 @@ PolicySpec ReadPolicySpec(const std::string& path) {
     H5::H5File file = OpenForRead(path);
     return ReadPolicySpecFrom(file, path);
   } catch (const H5::Exception& e) {
-    Fail(path, "cannot read checkpoint (" + e.getDetailMsg() + ")");
+    Fail(path, "cannot read checkpoint (" + nn::Hdf5FailureText(e) + ")");
   }
 }
 
@@ -403,7 +411,7 @@ CheckpointInfo ReadCheckpointInfo(const std::string& path) {
     H5::H5File file = OpenForRead(path);
     return ReadInfoFrom(file, path);
   } catch (const H5::Exception& e) {
-    Fail(path, "cannot read checkpoint (" + e.getDetailMsg() + ")");
+    Fail(path, "cannot read checkpoint (" + nn::Hdf5FailureText(e) + ")");
   }
 }
 
@@ -413,7 +421,7 @@ CheckpointInfo LoadCheckpoint(const std::string& path, ActorCritic* actor_critic
     LoadInto(file, path, actor_critic, ppo);
     return ReadInfoFrom(file, path);
   } catch (const H5::Exception& e) {
-    Fail(path, "cannot read checkpoint (" + e.getDetailMsg() + ")");
+    Fail(path, "cannot read checkpoint (" + nn::Hdf5FailureText(e) + ")");
   }
 }
 

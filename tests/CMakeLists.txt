@@ -23,8 +23,8 @@ hmloco_add_tests(rl hmloco_rl)
 hmloco_add_tests(perception hmloco_perception)
 hmloco_add_tests(app hmloco_app)
 
-# The env-info, sweep and kill tests also run the real binary.
-foreach(test app_env_info_test app_sweep_test app_kill_test)
+# The env-info, sweep, kill and full-disk tests also run the real binary.
+foreach(test app_env_info_test app_sweep_test app_kill_test app_full_disk_test)
   if(TARGET ${test})
     target_compile_definitions(${test} PRIVATE HMLOCO_BINARY="$<TARGET_FILE:hmloco>")
     add_dependencies(${test} hmloco)

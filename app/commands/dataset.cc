@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/atomic_file.h"
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/format.h"
@@ -70,9 +71,13 @@ class PolicyDriver : public MotionDriver {
   std::vector<char> broken_;  // (num_envs)
 };
 
-// One updating line on stderr, redrawn at most 5 times a second.
+// One updating line on stderr, redrawn at most 5 times a second; a bar left unfinished (an
+// error stopped the recording) ends its line, so the error's message starts on its own.
 class ProgressBar {
  public:
+  ~ProgressBar() {
+    if (open_line_) std::fprintf(stderr, "\n");
+  }
   void Update(const RecordProgress& p, bool final = false) {
     if (!final && p.seconds - last_ < 0.2) return;
     last_ = p.seconds;
@@ -87,11 +92,13 @@ class ProgressBar {
                  static_cast<long long>(p.target_frames), p.episodes, p.target_episodes, rate,
                  FormatDuration(eta).c_str());
     if (final) std::fprintf(stderr, "\n");
+    open_line_ = !final;
     std::fflush(stderr);
   }
 
  private:
   double last_ = -1.0;
+  bool open_line_ = false;
 };
 
 // PNGs of a few frames spread over the file: depth | range image | mask | heightmap.
@@ -179,8 +186,9 @@ void RunDataset(const DatasetOptions& o) {
                metadata.driver, o.out);
   // Recorded into OUT.tmp and renamed over OUT when finished: an existing OUT stays whole until
   // then, whatever stops the recording (a config error, a kill, a full disk).
-  const std::string tmp = TemporaryPathFor(o.out);
-  DatasetWriter writer(tmp, metadata, {config.dataset.compression, config.dataset.chunk_frames});
+  PendingFile output(o.out);
+  DatasetWriter writer(output.tmp(), metadata,
+                       {config.dataset.compression, config.dataset.chunk_frames});
   ProgressBar bar;
   RecordProgress last;
   RecordResult result;
@@ -200,7 +208,7 @@ void RunDataset(const DatasetOptions& o) {
   bar.Update(last, true);
   writer.Finish(config.dataset.train_share, config.dataset.val_share, config.dataset.split_seed,
                 result.interrupted);
-  CommitTemporary(tmp, o.out);
+  output.Commit();
   const double mib = std::filesystem::file_size(o.out) / (1024.0 * 1024.0);
   spdlog::info("{}{} episodes, {} frames in {:.1f} s ({:.1f} samples/s), {:.1f} MiB: {}",
                result.interrupted ? "interrupted: finished with " : "", result.episodes,
@@ -223,7 +231,7 @@ void AddDatasetCommand(CLI::App& app) {
   AddConfigOptions(cmd, &o->config, DefaultDatasetConfigPath());
   cmd->add_option("--out", o->out, "output file (.h5)")->required();
   cmd->add_option("--samples", o->samples, "frames to record (overrides dataset.samples)")
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e9));
   cmd->add_option("--preview", o->preview, "write PNG previews of a few frames into DIR");
   cmd->add_option("--checkpoint", o->checkpoint,
                   "policy checkpoint driving the robots (default: the scripted walk)");

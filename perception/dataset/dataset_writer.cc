@@ -7,6 +7,7 @@
 
 #include "perception/dataset/dataset_format.h"
 #include "perception/dataset/hdf5_attributes.h"
+#include "policy/nn/hdf5_error.h"
 
 namespace hmloco {
 
@@ -70,7 +71,7 @@ DatasetWriter::DatasetWriter(const std::string& path, const DatasetMetadata& met
     : path_(path), metadata_(metadata) {
   if (options.chunk_frames < 1) throw std::runtime_error(path + ": chunk_frames must be >= 1");
   try {
-    H5::Exception::dontPrint();
+    nn::CaptureHdf5Errors();
     impl_ = std::make_unique<Impl>(path);
     H5::H5File& f = impl_->file;
     const DatasetLayout& l = metadata.layout;
@@ -123,20 +124,38 @@ DatasetWriter::DatasetWriter(const std::string& path, const DatasetMetadata& met
     WriteDoubleAttribute(f, "grid_clip", metadata.grid_clip);
     f.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path + ": cannot create the dataset file (" + e.getDetailMsg() + ")");
+    const std::string reason = nn::Hdf5FailureText(e);
+    CloseQuietly();
+    throw std::runtime_error(path + ": cannot create the dataset file (" + reason + ")");
   }
 }
 
-DatasetWriter::~DatasetWriter() {
+DatasetWriter::~DatasetWriter() { CloseQuietly(); }
+
+// Closes every object explicitly (a failing close throws here instead of printing from the
+// destructors); the file's complete attribute stays 0.
+void DatasetWriter::CloseQuietly() {
   if (!impl_) return;
-  try {
-    impl_->file.close();  // complete stays 0
-  } catch (const H5::Exception&) {
+  for (H5::DataSet* ds : {&impl_->depth, &impl_->range, &impl_->mask, &impl_->state,
+                          &impl_->heightmap, &impl_->terrain, &impl_->episode, &impl_->frame}) {
+    try {
+      ds->close();
+    } catch (const H5::Exception&) {
+    }
   }
+  try {
+    impl_->file.close();
+  } catch (const H5::Exception&) {
+    // Never closed twice (hdf5_error.h): its objects are left as they are, on purpose.
+    static_cast<void>(impl_.release());
+    nn::NoteAbandonedHdf5File();
+    return;
+  }
+  impl_.reset();
 }
 
 int DatasetWriter::AppendEpisode(const EpisodeBuffer& e) {
-  if (!impl_) throw std::runtime_error(path_ + ": AppendEpisode after Finish");
+  if (!impl_) throw std::runtime_error(path_ + ": AppendEpisode after Finish or a failed write");
   const DatasetLayout& l = metadata_.layout;
   if (e.layout.depth_size() != l.depth_size() || e.layout.range_size() != l.range_size() ||
       e.layout.grid_size() != l.grid_size()) {
@@ -157,8 +176,10 @@ int DatasetWriter::AppendEpisode(const EpisodeBuffer& e) {
     for (int k = 0; k < n; ++k) ids_[k] = k;
     AppendRows(impl_->frame, num_frames_, n, ids_.data(), H5::PredType::NATIVE_INT32);
   } catch (const H5::Exception& ex) {
+    const std::string reason = nn::Hdf5FailureText(ex);
+    CloseQuietly();  // a failed write leaves nothing worth finishing
     throw std::runtime_error(path_ + ": writing episode " + std::to_string(id) + " failed (" +
-                             ex.getDetailMsg() + ")");
+                             reason + ")");
   }
   ++num_episodes_;
   num_frames_ += n;
@@ -187,7 +208,9 @@ void DatasetWriter::Finish(double train_share, double val_share, uint64_t split_
     f.flush(H5F_SCOPE_GLOBAL);
     f.close();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path_ + ": finishing the dataset failed (" + e.getDetailMsg() + ")");
+    const std::string reason = nn::Hdf5FailureText(e);
+    CloseQuietly();
+    throw std::runtime_error(path_ + ": finishing the dataset failed (" + reason + ")");
   }
   impl_.reset();
 }

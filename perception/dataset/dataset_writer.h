@@ -57,6 +57,7 @@ class DatasetWriter {
   const std::string& path() const { return path_; }
 
  private:
+  void CloseQuietly();
   struct Impl;
   std::string path_;
   DatasetMetadata metadata_;

@@ -1,9 +1,9 @@
 #include "perception/eds/conv_autoencoder.h"
 
-#include <filesystem>
 #include <stdexcept>
 
 #include "perception/eds/eds_io.h"
+#include "policy/nn/hdf5_file_image.h"
 #include "policy/nn/hdf5_io.h"
 
 namespace hmloco::eds {
@@ -34,17 +34,14 @@ std::vector<nn::Param> ConvAutoencoder::Parameters() {
 }
 
 void SaveAutoencoder(const std::string& file, ConvAutoencoder& autoencoder) {
-  const std::string tmp = file + ".tmp";
-  {
-    H5::H5File h5(tmp, H5F_ACC_TRUNC);
+  nn::WriteHdf5FileAtomically(file, "autoencoder", [&](H5::H5File& h5) {
     WriteFormat(h5, kAutoencoderFormat);
     WriteModalityAttributes(h5, autoencoder.config());
     H5::Group encoder = h5.createGroup("encoder");
     nn::SaveParameters(encoder, autoencoder.encoder());
     H5::Group decoder = h5.createGroup("decoder");
     nn::SaveParameters(decoder, autoencoder.decoder());
-  }
-  std::filesystem::rename(tmp, file);
+  });
 }
 
 std::unique_ptr<ConvAutoencoder> LoadAutoencoder(const std::string& file) {

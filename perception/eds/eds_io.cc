@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "envs/env_config.h"
+#include "policy/nn/hdf5_error.h"
 #include "policy/nn/hdf5_io.h"
 
 namespace hmloco::eds {
@@ -90,10 +91,10 @@ void WriteFormat(H5::H5Object& root, const std::string& format) {
 H5::H5File OpenForRead(const std::string& file) {
   if (!std::filesystem::exists(file)) throw std::runtime_error(file + ": no such file");
   try {
-    H5::Exception::dontPrint();
+    nn::CaptureHdf5Errors();
     return H5::H5File(file, H5F_ACC_RDONLY);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(file + ": cannot open as HDF5 (" + e.getDetailMsg() + ")");
+    throw std::runtime_error(file + ": cannot open as HDF5 (" + nn::Hdf5FailureText(e) + ")");
   }
 }
 

@@ -1,6 +1,5 @@
 #include "perception/eds/eds_model.h"
 
-#include <filesystem>
 #include <random>
 #include <stdexcept>
 
@@ -8,6 +7,8 @@
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/eds_io.h"
 #include "perception/eds/image_preprocess.h"
+#include "policy/nn/hdf5_error.h"
+#include "policy/nn/hdf5_file_image.h"
 #include "policy/nn/hdf5_io.h"
 
 namespace hmloco::eds {
@@ -232,9 +233,7 @@ void EdsModel::LoadEncoderFromAutoencoder(const std::string& autoencoder_file) {
 }
 
 void EdsModel::Save(const std::string& file) {
-  const std::string tmp = file + ".tmp";
-  {
-    H5::H5File h5(tmp, H5F_ACC_TRUNC);
+  nn::WriteHdf5FileAtomically(file, "EDS model", [&](H5::H5File& h5) {
     WriteFormat(h5, kEdsModelFormat);
     nn::WriteIntAttribute(h5, "use_depth", config_.use_depth ? 1 : 0);
     nn::WriteIntAttribute(h5, "use_lidar", config_.use_lidar ? 1 : 0);
@@ -269,8 +268,7 @@ void EdsModel::Save(const std::string& file) {
     nn::SaveTensors(gru, Named(gru_->Parameters()));
     H5::Group head = h5.createGroup("head");
     nn::SaveParameters(head, *head_);
-  }
-  std::filesystem::rename(tmp, file);
+  });
 }
 
 std::unique_ptr<EdsModel> EdsModel::Load(const std::string& file) {
@@ -325,7 +323,7 @@ std::unique_ptr<EdsModel> EdsModel::Load(const std::string& file) {
     nn::LoadParameters(h5.openGroup("head"), *model->head_, file);
     return model;
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(file + ": " + e.getDetailMsg());
+    throw std::runtime_error(file + ": " + nn::Hdf5FailureText(e));
   }
 }
 
