@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/run_directory.h"
 #include "perception/eds/eds_benchmark.h"
@@ -81,10 +82,10 @@ void AddBenchEdsCommand(CLI::App& bench) {
   auto o = std::make_shared<BenchEdsOptions>();
   cmd->add_option("--seq-len", o->seq_len, "training sequence length")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 100000));
   cmd->add_option("--seq-batch", o->seq_batch, "training sequences per step")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 65536));
   cmd->add_option("--seed", o->seed, "weight and input seed")->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o]() { RunBenchEds(*o); });

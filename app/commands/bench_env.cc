@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/run_directory.h"
@@ -135,10 +136,13 @@ void AddBenchEnvCommand(CLI::App& bench) {
   auto* cmd = bench.add_subcommand("env", "env step cost against physics alone");
   auto o = std::make_shared<BenchEnvOptions>();
   AddConfigOptions(cmd, &o->config, DefaultEnvConfigPath());
-  cmd->add_option("--envs", o->envs, "number of envs")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--seconds", o->seconds, "measuring time")->capture_default_str();
+  cmd->add_option("--envs", o->envs, "number of envs")
+      ->capture_default_str()
+      ->check(InRange(1, 65536));
+  cmd->add_option("--seconds", o->seconds, "measuring time")->capture_default_str()->check(Positive());
   cmd->add_option("--round-steps", o->round_steps, "steps per alternating round")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(InRange(1, 1e9));
   cmd->add_flag("--analytic-ab", o->analytic_ab,
                 "also time physics with the other sphere-heightfield collision, alternating");
   cmd->add_flag("--json", o->json, "print one JSON object");

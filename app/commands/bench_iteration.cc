@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atomic_file.h"
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/run_directory.h"
@@ -140,7 +141,7 @@ void AddBenchIterationCommand(CLI::App& bench) {
       ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "measured iterations of each")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e6));
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o]() { RunBenchIteration(*o); });
 }

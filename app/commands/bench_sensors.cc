@@ -10,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/run_directory.h"
 #include "perception/dataset/dataset_recorder.h"
@@ -112,17 +113,17 @@ void AddBenchSensorsCommand(CLI::App& bench) {
   AddConfigOptions(cmd, &o->config, DefaultDatasetConfigPath());
   cmd->add_option("--frames", o->frames, "frames per placement")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e6));
   cmd->add_option("--levels", o->levels, "terrain levels placed on (x every type)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1000));
   cmd->add_option("--baseline-stride", o->baseline_stride,
                   "mj_ray baseline casts every N-th ray (scaled to the full frame)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e6));
   cmd->add_option("--dataset-samples", o->dataset_samples, "frames of the dataset run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e7));
   cmd->add_flag("--no-baseline{false}", o->baseline, "skip the mj_ray baseline");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o]() { RunBenchSensors(*o); });

@@ -14,6 +14,7 @@
 
 #include "app/atomic_file.h"
 #include "app/checkpoint_config.h"
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/policy_evaluation.h"
 #include "app/run_directory.h"
@@ -127,7 +128,7 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_option("--set", o->overrides, "override a config value: dotted.key=value")->take_all();
   cmd->add_option("--episodes", o->episodes, "episodes (one per env)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e6));
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--out", o->out, "output directory (default runs/eval-<timestamp>)");
   cmd->callback([o]() { RunEval(*o); });

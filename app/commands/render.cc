@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/checkpoint_config.h"
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/output_guard.h"
@@ -189,19 +190,24 @@ void AddRenderCommand(CLI::App& app) {
                   "default)");
   cmd->add_option("--set", o->overrides, "override a config value: dotted.key=value")->take_all();
   cmd->add_option("--out", o->out, "output video (.mp4)")->required();
-  cmd->add_option("--seconds", o->seconds, "rollout length (s)")->capture_default_str();
+  cmd->add_option("--seconds", o->seconds, "rollout length (s)")
+      ->capture_default_str()
+      ->check(InRange(0.02, 3600));
   cmd->add_option("--fps", o->fps, "frame rate; must divide the control rate (50 Hz: 50, 25, ...)")
       ->capture_default_str();
   cmd->add_option("--width", o->width, "frame width (at most the scene's offscreen 1280)")
-      ->capture_default_str();
-  cmd->add_option("--height", o->height, "frame height (at most 960)")->capture_default_str();
+      ->capture_default_str()
+      ->check(InRange(16, 1280));
+  cmd->add_option("--height", o->height, "frame height (at most 960)")
+      ->capture_default_str()
+      ->check(InRange(16, 960));
   cmd->add_option("--strip", o->strip, "also write a PNG strip of evenly spaced frames");
   cmd->add_option("--strip-frames", o->strip_frames, "frames in the strip")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1000));
   cmd->add_option("--strip-downscale", o->strip_downscale, "shrink strip frames by this factor")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 64));
   cmd->add_flag("--no-heightmap", o->no_heightmap, "do not draw the heightmap points");
   cmd->add_option("--ffmpeg", o->ffmpeg, "ffmpeg binary (name on PATH or path)")
       ->capture_default_str();

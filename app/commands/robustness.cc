@@ -21,6 +21,7 @@
 
 #include "app/atomic_file.h"
 #include "app/checkpoint_config.h"
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/plot/line_chart.h"
 #include "app/policy_evaluation.h"
@@ -222,7 +223,7 @@ void AddRobustnessCommand(CLI::App& app) {
                   "outlier 0..0.2");
   cmd->add_option("--episodes", o->episodes, "episodes per level (one per env)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 1e6));
   cmd->add_option("--out", o->out, "output directory (default runs/robustness-<timestamp>)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o]() { RunRobustness(*o); });

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/sweep/sweep_runner.h"
 #include "app/sweep/sweep_spec.h"
@@ -51,7 +52,7 @@ void AddSweepCommand(CLI::App& app) {
   cmd->add_option("--config", o->config, "sweep file (configs/sweeps/*.yaml)")->required();
   cmd->add_option("--out", o->out, "sweep directory (default runs/sweep-<file name>)");
   cmd->add_option("--jobs", o->jobs, "runs at a time")->capture_default_str()->check(
-      CLI::PositiveNumber);
+      InRange(1, 256));
   cmd->add_flag("--dry-run", o->dry_run, "print the expanded runs' commands and exit");
   cmd->add_option("--binary", o->binary, "hmloco executable for the runs (default: this one)");
   cmd->callback([o]() {

@@ -18,6 +18,15 @@ AppConfig ReadAppConfig(YamlDocument doc) {
   ReadSensorsConfig(root.Child("sensors"), &config.sensors);
   ReadDatasetConfig(root.Child("dataset"), &config.dataset);
   root.Finish();
+  // The rollout holds every env's observations for every step of an iteration.
+  constexpr double kMaxTransitions = 4e6;  // ~ 10 GB at the default terrain observations
+  const double transitions = double(config.env.num_envs) * config.ppo.num_steps_per_env;
+  if (transitions > kMaxTransitions) {
+    root.Fail("env.num_envs",
+              "env.num_envs x ppo.num_steps_per_env = " + std::to_string(int64_t(transitions)) +
+                  " transitions per iteration, more than the " +
+                  std::to_string(int64_t(kMaxTransitions)) + " a rollout may hold in memory");
+  }
   try {
     config.policy.Validate();
     config.ppo.Validate();

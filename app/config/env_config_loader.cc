@@ -1,5 +1,8 @@
 #include "app/config/env_config_loader.h"
 
+#include <cmath>
+#include <sstream>
+
 namespace hmloco::app {
 namespace {
 
@@ -28,6 +31,12 @@ void ReadRobot(ConfigReader r, RobotConfig* c) {
       JointConfig joint;
       j.Get("name", &joint.name);
       if (joint.name.empty()) j.Fail("name", "every joint needs a name");
+      for (size_t k = 0; k < c->joints.size(); ++k) {
+        if (c->joints[k].name == joint.name) {
+          j.Fail("name", "joint '" + joint.name + "' is listed twice (first as joints[" +
+                             std::to_string(k) + "]): one action per joint");
+        }
+      }
       j.Get("default_pos", &joint.default_pos, -10.0, 10.0);
       j.Get("kp", &joint.kp, 0.0, 1e6);
       j.Get("kd", &joint.kd, 0.0, 1e6);
@@ -88,6 +97,31 @@ void ReadHeightmap(ConfigReader r, HeightmapConfig* c) {
   n.Get("drift_std", &c->noise.drift_std, 0.0, 10.0);
   n.Finish();
   r.Finish();
+}
+
+// The grid's size in points (each one a network input and a terrain lookup per step) and its
+// reach from the robot: beyond the terrain's border a robot on an edge tile would read outside
+// the heightfield.
+void CheckHeightmapFitsTerrain(const ConfigReader& root, const HeightmapConfig& h,
+                               const TerrainConfig& t) {
+  constexpr double kMaxPoints = 10000;  // 100 x 100; the default grid has 165
+  const double nx = std::round(h.length / h.resolution) + 1;
+  const double ny = std::round(h.width / h.resolution) + 1;
+  if (nx * ny > kMaxPoints) {
+    std::ostringstream s;
+    s << "a " << h.length << " x " << h.width << " m grid at " << h.resolution << " m has " << nx
+      << " x " << ny << " = " << nx * ny << " points, more than " << kMaxPoints;
+    root.Fail("heightmap.resolution", s.str());
+  }
+  if (!h.enabled || t.mode != "curriculum") return;
+  const double reach = std::hypot(std::abs(h.offset_x) + h.length / 2, h.width / 2);
+  if (reach > t.border) {
+    std::ostringstream s;
+    s << "the grid reaches " << reach << " m from the robot (offset_x + length / 2, width / 2), "
+      << "beyond terrain.border (" << t.border << " m): robots on edge tiles would read outside "
+      << "the terrain; shrink the grid or widen the border";
+    root.Fail("heightmap.length", s.str());
+  }
 }
 
 void ReadCommands(ConfigReader r, CommandConfig* c) {
@@ -179,6 +213,7 @@ void ReadEnvConfig(ConfigReader& root, EnvConfig* config) {
   ReadRobot(root.Child("robot"), &config->robot);
   ReadTerrain(root.Child("terrain"), &config->terrain);
   ReadHeightmap(root.Child("heightmap"), &config->heightmap);
+  CheckHeightmapFitsTerrain(root, config->heightmap, config->terrain);
   ReadCommands(root.Child("commands"), &config->commands);
   ReadRewards(root.Child("rewards"), &config->rewards);
   ConfigReader obs = root.Child("observations");

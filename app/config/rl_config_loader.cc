@@ -1,10 +1,33 @@
 #include "app/config/rl_config_loader.h"
 
+#include <string>
+#include <vector>
+
 namespace hmloco::app {
+
+namespace {
+
+// Layer widths that fit in memory: a 100000000-unit layer is a typo, not a network.
+void CheckHiddenDims(const ConfigReader& r, const std::string& key, const std::vector<int>& dims) {
+  constexpr int kMaxLayers = 16, kMaxWidth = 16384;
+  if (dims.size() > kMaxLayers) {
+    r.Fail(key, std::to_string(dims.size()) + " layers, at most " + std::to_string(kMaxLayers));
+  }
+  for (size_t i = 0; i < dims.size(); ++i) {
+    if (dims[i] < 1 || dims[i] > kMaxWidth) {
+      r.Fail(key, "layer " + std::to_string(i) + " has " + std::to_string(dims[i]) +
+                      " units; each layer needs 1 to " + std::to_string(kMaxWidth));
+    }
+  }
+}
+
+}  // namespace
 
 void ReadPolicyConfig(ConfigReader r, ActorCriticConfig* c) {
   r.Get("actor_hidden_dims", &c->actor_hidden_dims);
   r.Get("critic_hidden_dims", &c->critic_hidden_dims);
+  CheckHiddenDims(r, "actor_hidden_dims", c->actor_hidden_dims);
+  CheckHiddenDims(r, "critic_hidden_dims", c->critic_hidden_dims);
   r.GetChoice("activation", &c->activation, {"elu", "relu", "tanh"});
   r.Get("init_noise_std", &c->init_noise_std, 1e-6, 100.0);
   r.Get("orthogonal_init", &c->orthogonal_init);

@@ -60,6 +60,10 @@ YamlDocument YamlDocument::FromString(const std::string& text, const std::string
 
 void YamlDocument::LoadInto(const std::string& path, std::vector<std::string>* stack) {
   if (!fs::exists(path)) throw ConfigFileError(path + ": no such config file");
+  if (fs::is_directory(path)) {
+    throw ConfigFileError(path + ": is a directory, not a config file (e.g. " +
+                          (fs::path(path) / "train/flat.yaml").string() + ")");
+  }
   const std::string canonical = fs::canonical(path).string();
   if (std::find(stack->begin(), stack->end(), canonical) != stack->end()) {
     throw ConfigFileError(path + ": defaults form a cycle");

@@ -4,7 +4,8 @@
 // a run directory that holds a run, --resume with --set that changes the env, a spent
 // max_iterations or a snapshot to go back to, a directory in use by another process, NaN
 // weights in a policy file, metrics rows after the checkpoint (a kill between two saves), a
-// policy run on an env of another contract (action scale, decimation, swapped terms).
+// policy run on an env of another contract (action scale, decimation, swapped terms), command-
+// line numbers out of range and a directory given as --config.
 #include <gtest/gtest.h>
 
 #include <H5Cpp.h>
@@ -267,6 +268,31 @@ TEST_F(BadInput, NonFiniteWeightsInAPolicyFileAreRefusedNamingTheDataset) {
     it = it->first.find("/eval/") != std::string::npos ? after.erase(it) : std::next(it);
   }
   EXPECT_EQ(after, before);
+}
+
+TEST_F(BadInput, CommandLineNumbersAndPathsOutOfRangeGetReadableMessages) {
+  spdlog::set_default_logger(  // errors to stderr, where RunCapturing looks (spdlog's is stdout)
+      std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::stderr_sink_mt>()));
+  const std::string policy = std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/flat_walk.h5";
+  ExpectFailureNaming(RunCapturing({"eval", "--checkpoint", policy, "--episodes", "0"}),
+                      {"--episodes", "must be at least 1 (got 0)"});
+  ExpectFailureNaming(RunCapturing({"eval", "--checkpoint", policy, "--episodes", "1e9"}),
+                      {"--episodes", "must be at most 1e+06"});
+  ExpectFailureNaming(RunCapturing({"bench", "env", "--seconds", "0"}),
+                      {"--seconds", "must be greater than 0 (got 0)"});
+  ExpectFailureNaming(RunCapturing({"render", "--random-policy", "--out",
+                                    (dir_ / "v.mp4").string(), "--width", "100000"}),
+                      {"--width", "must be at most 1280"});
+  // No message prints a double's full expansion (CLI11's "range 0.000000 to 1797...").
+  const Outcome o = RunCapturing({"dataset", "--out", (dir_ / "d.h5").string(), "--samples", "0"});
+  ExpectFailureNaming(o, {"--samples", "must be at least 1"});
+  EXPECT_EQ(o.err.find("179769"), std::string::npos) << o.err;
+  ExpectFailureNaming(RunCapturing({"train", "--config", std::string(HMLOCO_SOURCE_DIR) + "/configs",
+                                    "--run-dir", (dir_ / "run").string()}),
+                      {"/configs: is a directory, not a config file"});
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+  EXPECT_FALSE(fs::exists(dir_ / "d.h5"));
 }
 
 }  // namespace
