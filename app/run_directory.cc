@@ -82,8 +82,14 @@ RunDirectory RunDirectory::Open(const std::string& name, const std::string& dir)
 }
 
 RunDirectory RunDirectory::Create(const std::string& name, const YamlDocument& config,
-                                  const std::string& dir) {
+                                  const std::string& dir, const std::vector<std::string>& outputs) {
   RunDirectory run = Open(name, dir);
+  for (const std::string& output : outputs) {
+    if (fs::exists(run.File(output))) {
+      throw std::runtime_error(run.path() + ": holds " + output + " from an earlier run; give "
+                               "another --out (or remove it) so this run's result is its own");
+    }
+  }
   run.WriteConfig(config);
   run.InstallLogger();
   return run;

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/config/yaml_document.h"
 
@@ -20,8 +21,12 @@ class RunDirectory {
   // its lock. Throws std::runtime_error naming the directory when another process holds it.
   static RunDirectory Open(const std::string& name, const std::string& dir = "");
   // Open() + WriteConfig() + InstallLogger(): for commands whose directory holds one output.
+  // A directory that already holds one of `outputs` (an earlier run's result, which this run
+  // would otherwise present as its own if it saved nothing) is refused before anything is
+  // written.
   static RunDirectory Create(const std::string& name, const YamlDocument& config,
-                             const std::string& dir = "");
+                             const std::string& dir = "",
+                             const std::vector<std::string>& outputs = {});
 
   // config.yaml, written through a temporary (an existing one is never left half-written).
   void WriteConfig(const YamlDocument& config) const;

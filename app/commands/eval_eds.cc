@@ -5,6 +5,7 @@
 // predicted | |error| for the frames with the largest edge-band share); prints a table, or with
 // --json the metrics.json object alone on stdout.
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,8 +15,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/plot/heightmap_error_plots.h"
+#include "perception/dataset/dataset_reader.h"
 #include "perception/eds/evaluation/eds_evaluator.h"
 
 namespace hmloco::app {
@@ -129,6 +132,10 @@ void RunEvalEds(const EvalEdsOptions& o) {
   options.split = o.split;
   options.batch_episodes = o.batch;
   options.example_frames = o.examples;
+  if (std::filesystem::exists(o.dataset)) {
+    const std::string note = DatasetReader(o.dataset).InterruptionNote();
+    if (!note.empty()) spdlog::warn("{}", note);
+  }
   const eds::EdsEvaluation r = eds::EvaluateEds(o.model, o.dataset, options);
   if (r.frames == 0) {
     throw std::runtime_error(o.dataset + ": split '" + o.split + "' has no frames");
@@ -180,10 +187,10 @@ void AddEvalEdsCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory (default: <model>_eval beside the model)");
   cmd->add_option("--batch", o->batch, "episodes run side by side")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 65536));
   cmd->add_option("--examples", o->examples, "frames in examples.png")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(InRange(0, 1000));
   cmd->add_flag("--json", o->json, "print the metrics as one JSON object");
   cmd->callback([o]() { RunEvalEds(*o); });
 }

@@ -70,6 +70,7 @@ void RunPretrainAe(const PretrainAeOptions& o) {
     throw std::runtime_error(o.dataset + ": no such dataset file (record one with hmloco dataset)");
   }
   DatasetReader reader(o.dataset);
+  if (!reader.InterruptionNote().empty()) spdlog::warn("{}", reader.InterruptionNote());
   // The trainer (which checks the settings against the dataset) before the run directory, so a
   // bad setting leaves no directory behind.
   std::unique_ptr<eds::AutoencoderTrainer> trainer;
@@ -78,7 +79,8 @@ void RunPretrainAe(const PretrainAeOptions& o) {
   } catch (const ConfigError& e) {
     RethrowWithFile(settings.doc, e);
   }
-  RunDirectory run = RunDirectory::Create("ae-" + o.modality, settings.doc, o.out);
+  RunDirectory run = RunDirectory::Create("ae-" + o.modality, settings.doc, o.out,
+                                          {"autoencoder_" + o.modality + ".h5", "metrics.csv"});
   const eds::ModalityConfig& m = trainer->modality();
   const eds::AutoencoderTrainConfig& c = settings.autoencoder;
   int64_t num_params = 0;
@@ -114,6 +116,11 @@ void RunPretrainAe(const PretrainAeOptions& o) {
   if (result.interrupted) {
     spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
                  result.epochs.size(), settings.autoencoder.optim.epochs);
+  }
+  if (!std::filesystem::exists(best_file)) {
+    throw std::runtime_error(best_file + ": not written: no epoch reached a finite validation "
+                             "loss (before training: " + std::to_string(result.initial_val_loss) +
+                             "); check the dataset and autoencoder.optim.lr");
   }
   spdlog::info("validation loss {:.5f} before training, best {:.5f} (epoch {}): {}",
                result.initial_val_loss, result.best_val_loss, result.best_epoch, best_file);

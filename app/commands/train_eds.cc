@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/format.h"
 #include "app/interrupt.h"
@@ -73,6 +74,7 @@ void RunTrainEds(const TrainEdsOptions& o) {
   }
   const eds::EdsTrainInputs inputs = ParseInputs(o);
   DatasetReader reader(o.dataset);
+  if (!reader.InterruptionNote().empty()) spdlog::warn("{}", reader.InterruptionNote());
   std::string name = "eds";
   if (inputs.use_depth) name += "-depth";
   if (inputs.use_lidar) name += "-lidar";
@@ -84,7 +86,8 @@ void RunTrainEds(const TrainEdsOptions& o) {
   } catch (const ConfigError& e) {
     RethrowWithFile(settings.doc, e);
   }
-  RunDirectory run = RunDirectory::Create(name, settings.doc, o.out);
+  RunDirectory run =
+      RunDirectory::Create(name, settings.doc, o.out, {"eds_model.h5", "metrics.csv"});
   spdlog::info("train-eds: {} ({} frames, {} episodes), modalities {}, seq_len {}", o.dataset,
                reader.info().num_frames, reader.info().num_episodes, o.modalities,
                settings.eds.seq_len);
@@ -119,6 +122,11 @@ void RunTrainEds(const TrainEdsOptions& o) {
     spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
                  result.epochs.size(), settings.eds.optim.epochs);
   }
+  if (!std::filesystem::exists(best_file)) {
+    throw std::runtime_error(best_file + ": not written: no epoch reached a finite validation "
+                             "loss (before training: " + std::to_string(result.initial_val_loss) +
+                             "); check the dataset and eds.optim.lr");
+  }
   // The file alone must reproduce the best epoch's validation figures.
   std::unique_ptr<eds::EdsModel> best = eds::EdsModel::Load(best_file);
   const eds::EdsValMetrics val = trainer->Evaluate(*best);
@@ -140,7 +148,7 @@ void AddTrainEdsCommand(CLI::App& app) {
   cmd->add_option("--modalities", o->modalities, "depth,lidar | depth | lidar")
       ->capture_default_str();
   cmd->add_option("--seq-len", o->seq_len, "BPTT window in frames (default: eds.seq_len)")
-      ->check(CLI::PositiveNumber);
+      ->check(InRange(1, 100000));
   cmd->add_option("--depth-ae", o->depth_ae, "depth autoencoder of pretrain-ae (.h5)");
   cmd->add_option("--lidar-ae", o->lidar_ae, "LiDAR autoencoder of pretrain-ae (.h5)");
   cmd->add_option("--out", o->out, "run directory (default runs/eds-<modalities>-<time>)");

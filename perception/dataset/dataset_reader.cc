@@ -1,9 +1,12 @@
 #include "perception/dataset/dataset_reader.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "perception/dataset/dataset_format.h"
 #include "perception/dataset/hdf5_attributes.h"
+#include "policy/nn/hdf5_error.h"
 
 namespace hmloco {
 namespace {
@@ -22,11 +25,11 @@ std::vector<std::string> SplitCommas(const std::string& s) {
 }  // namespace
 
 DatasetReader::DatasetReader(const std::string& path) : path_(path) {
-  H5::Exception::dontPrint();
+  nn::CaptureHdf5Errors();
   try {
     file_.openFile(path, H5F_ACC_RDONLY);
   } catch (const H5::Exception& e) {
-    throw DatasetError(path + ": cannot open as an HDF5 file (" + e.getDetailMsg() +
+    throw DatasetError(path + ": cannot open as an HDF5 file (" + nn::Hdf5FailureText(e) +
                        "); a writer killed mid-write leaves such a file: re-run hmloco dataset");
   }
   try {
@@ -124,7 +127,7 @@ DatasetReader::DatasetReader(const std::string& path) : path_(path) {
       }
     }
   } catch (const H5::Exception& e) {
-    throw DatasetError(path + ": " + e.getDetailMsg());
+    throw DatasetError(path + ": " + nn::Hdf5FailureText(e));
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const DatasetError*>(&e)) throw;
     throw DatasetError(e.what());
@@ -209,9 +212,31 @@ void DatasetReader::ReadSequence(int episode, int start_frame, int length, Seque
     ReadRows(terrain_, row, length, out->terrain.data(), H5::PredType::NATIVE_INT);
   } catch (const H5::Exception& e) {
     throw DatasetError(path_ + ": reading episode " + std::to_string(episode) + " failed (" +
-                       e.getDetailMsg() + ")");
+                       nn::Hdf5FailureText(e) + ")");
   }
   for (size_t i = 0; i < mask_scratch_.size(); ++i) out->range_mask.data()[i] = mask_scratch_[i];
+  const std::pair<const char*, const Eigen::MatrixXf*> fields[] = {
+      {"depth", &out->depth}, {"range", &out->range}, {"state", &out->state},
+      {"heightmap", &out->heightmap}};
+  for (const auto& [field, m] : fields) {
+    if (m->allFinite()) continue;
+    for (int f = 0; f < m->cols(); ++f) {
+      if (m->col(f).allFinite()) continue;
+      int k = 0;
+      while (std::isfinite(m->col(f)[k])) ++k;
+      throw DatasetError(path_ + ": " + field + " of episode " + std::to_string(episode) +
+                         " frame " + std::to_string(start_frame + f) + " holds " +
+                         (std::isnan(m->col(f)[k]) ? "NaN" : "Inf") + " (element " +
+                         std::to_string(k) + "); re-record the dataset");
+    }
+  }
+}
+
+std::string DatasetReader::InterruptionNote() const {
+  if (!info_.interrupted) return "";
+  return path_ + ": the recording was stopped early (Ctrl-C); it holds " +
+         std::to_string(info_.num_episodes) + " episodes, " + std::to_string(info_.num_frames) +
+         " frames, fewer than its config asked for";
 }
 
 SequenceSampler::SequenceSampler(const DatasetReader& reader, DatasetSplit split, int length,

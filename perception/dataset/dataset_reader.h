@@ -70,8 +70,14 @@ class DatasetReader {
   int64_t EpisodeFirstRow(int episode) const;
 
   // Frames start_frame .. start_frame + length - 1 of `episode` into *out (resized on a change of
-  // length only). Throws DatasetError for an out-of-range episode or window.
+  // length only). Throws DatasetError for an out-of-range episode or window, and for a NaN or
+  // Inf in any frame (naming the field, episode and frame: it would reach the loss as NaN).
   void ReadSequence(int episode, int start_frame, int length, SequenceBatch* out);
+
+  // For consumers to print: empty for a full recording; for one stopped early (Ctrl-C) a line
+  // naming the file and what it holds, so a model trained on it is not mistaken for the planned
+  // run.
+  std::string InterruptionNote() const;
 
  private:
   H5::DataSet Open(const std::string& name, int rank, const std::vector<hsize_t>& frame_dims);

@@ -18,6 +18,7 @@
 #include "perception/dataset/dataset_writer.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/eds_model.h"
+#include "tests/app/read_file.h"
 #include "tests/app/run_cli.h"
 
 namespace hmloco::app {
@@ -216,6 +217,18 @@ TEST(EdsCommands, PretrainAndTrainEndToEndThroughTheCli) {
   ExpectContains(
       log[3], {"--set autoencoder.depth.downsample=5", "autoencoder.depth.downsample", "12 x 16"});
   for (const char* d : {"x", "y", "z", "w"}) EXPECT_FALSE(fs::exists(dir / d)) << d;
+
+  // A second run into a directory that holds the first one's result is refused before it
+  // writes: a run that saved nothing must not present the earlier model as its own.
+  const std::string ae_before = ReadAll(ae_file);
+  const std::string config_before = ReadAll(dir / "ae" / "config.yaml");
+  args = {"pretrain-ae", "--modality", "depth", "--dataset", dataset, "--out", (dir / "ae").string()};
+  args.insert(args.end(), tiny_ae.begin(), tiny_ae.end());
+  EXPECT_EQ(Cli(args), 1);
+  ExpectContains(ring->last_formatted().back(),
+                 {(dir / "ae").string(), "holds autoencoder_depth.h5 from an earlier run"});
+  EXPECT_EQ(ReadAll(ae_file), ae_before);
+  EXPECT_EQ(ReadAll(dir / "ae" / "config.yaml"), config_before);
   fs::remove_all(dir);
 }
 

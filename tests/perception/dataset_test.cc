@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -170,6 +171,54 @@ TEST(DatasetFile, RoundTripReturnsTheWrittenFramesInOrder) {
   EXPECT_EQ(ReadIntAttribute(f, "num_frames", path), 22);
   EXPECT_DOUBLE_EQ(ReadDoubleAttribute(f, "grid_resolution", path), 0.1);
   f.close();
+  std::filesystem::remove(path);
+}
+
+TEST(DatasetFile, NonFiniteFrameIsAnErrorNamingFieldEpisodeAndFrame) {
+  const std::string path = TempFile("nonfinite.h5");
+  {
+    DatasetWriter writer(path, SmallMetadata(), {1, 2});
+    EpisodeBuffer b;
+    b.Allocate(SmallLayout(), 7);
+    FillEpisode(0, 5, &b);
+    writer.AppendEpisode(b);
+    FillEpisode(1, 5, &b);
+    b.heightmap[3 * SmallLayout().grid_size() + 4] = std::numeric_limits<float>::quiet_NaN();
+    writer.AppendEpisode(b);
+    writer.Finish(0.7, 0.15, 5);
+  }
+  DatasetReader reader(path);
+  SequenceBatch batch;
+  EXPECT_NO_THROW(reader.ReadSequence(0, 0, 5, &batch));
+  EXPECT_NO_THROW(reader.ReadSequence(1, 0, 3, &batch));  // frames 0..2 are clean
+  try {
+    reader.ReadSequence(1, 1, 4, &batch);
+    ADD_FAILURE() << "the NaN frame was read";
+  } catch (const DatasetError& e) {
+    const std::string what = e.what();
+    for (const char* part : {"nonfinite.h5", "heightmap", "episode 1", "frame 3", "NaN"}) {
+      EXPECT_NE(what.find(part), std::string::npos) << what << " lacks " << part;
+    }
+  }
+  EXPECT_TRUE(reader.InterruptionNote().empty());
+  std::filesystem::remove(path);
+}
+
+TEST(DatasetFile, InterruptedRecordingTellsItsConsumers) {
+  const std::string path = TempFile("interrupted.h5");
+  {
+    DatasetWriter writer(path, SmallMetadata(), {1, 2});
+    EpisodeBuffer b;
+    b.Allocate(SmallLayout(), 7);
+    FillEpisode(0, 5, &b);
+    writer.AppendEpisode(b);
+    writer.Finish(0.7, 0.15, 5, /*interrupted=*/true);
+  }
+  DatasetReader reader(path);
+  const std::string note = reader.InterruptionNote();
+  EXPECT_NE(note.find("interrupted.h5"), std::string::npos) << note;
+  EXPECT_NE(note.find("stopped early"), std::string::npos) << note;
+  EXPECT_NE(note.find("1 episodes, 5 frames"), std::string::npos) << note;
   std::filesystem::remove(path);
 }
 
