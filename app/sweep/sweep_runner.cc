@@ -12,11 +12,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "app/atomic_file.h"
 #include "app/child_process.h"
 #include "app/plot/line_chart.h"
 #include "app/plot/metrics_csv.h"
+#include "app/policy_evaluation.h"
 
 namespace hmloco::app {
 namespace {
@@ -41,6 +43,12 @@ std::vector<std::string> TrainArgs(const SweepSpec& spec, const SweepRun& run,
   if (!spec.init_from.empty()) {
     args.push_back("--init-from");
     args.push_back(spec.init_from);
+  }
+  if (!spec.init_zero.empty()) {
+    std::string terms;
+    for (const std::string& t : spec.init_zero) terms += (terms.empty() ? "" : ",") + t;
+    args.push_back("--init-zero");
+    args.push_back(terms);
   }
   for (const std::string& s : TrainOverrides(spec, run)) {
     args.push_back("--set");
@@ -159,6 +167,28 @@ void RunOne(const SweepSpec& spec, const SweepRun& run, const SweepOptions& o) {
   result["status"] = "ok";
   WriteTextAtomically((dir / "result.json").string(), result.dump(2) + "\n");
   spdlog::info("sweep: {} done", run.name);
+}
+
+// One suite entry's fall rate over the runs of a variant: episodes pooled over seeds.
+struct PooledRate {
+  double rate = 0, low = 0, high = 0;
+  std::vector<double> per_seed;
+};
+PooledRate PoolFallRate(const std::vector<nlohmann::json>& runs, const std::string& entry) {
+  double falls = 0, episodes = 0;
+  PooledRate pooled;
+  for (const auto& r : runs) {
+    const auto& e = r["eval"][entry];
+    const double n = e.value("episodes", 0.0), rate = e.value("fall_rate", 0.0);
+    falls += std::round(rate * n);
+    episodes += n;
+    pooled.per_seed.push_back(rate);
+  }
+  if (episodes > 0) {
+    pooled.rate = falls / episodes;
+    std::tie(pooled.low, pooled.high) = Wilson95(falls, episodes);
+  }
+  return pooled;
 }
 
 double SuiteMean(const nlohmann::json& result, const char* key) {
@@ -280,6 +310,29 @@ void WriteSweepSummary(const SweepSpec& spec, const SweepOptions& o) {
        << cell(train_fall, 2) << " | " << cell(fall, 2) << " | " << cell(lin, 3) << " | "
        << cell(ang, 3) << " |\n";
   }
+  // Per suite entry: the episodes of all seeds pooled, with the 95 % interval of that count
+  // (and each seed's rate, so a spread between seeds shows).
+  md << "\nFall rate per suite entry, episodes of all seeds pooled [95 % interval] (per seed):\n\n"
+     << "| variant |";
+  for (const SuiteEntry& e : spec.suite) md << " " << e.name << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < spec.suite.size(); ++i) md << "---|";
+  md << "\n";
+  for (const std::string& variant : variant_order) {
+    md << "| " << variant << " |";
+    for (const SuiteEntry& e : spec.suite) {
+      const PooledRate pooled = PoolFallRate(by_variant[variant], e.name);
+      char text[160];
+      std::snprintf(text, sizeof(text), " %.0f %% [%.0f, %.0f] (", 100 * pooled.rate,
+                    100 * pooled.low, 100 * pooled.high);
+      md << text;
+      for (size_t k = 0; k < pooled.per_seed.size(); ++k) {
+        md << (k ? ", " : "") << std::lround(100 * pooled.per_seed[k]);
+      }
+      md << ") |";
+    }
+    md << "\n";
+  }
   int failed = 0;
   for (const SweepRun& run : spec.runs) failed += !Finished(fs::path(o.out) / run.name);
   if (failed > 0) md << "\n" << failed << " run(s) failed or unfinished: see their result.json.\n";
@@ -288,10 +341,20 @@ void WriteSweepSummary(const SweepSpec& spec, const SweepOptions& o) {
   // summary.png: against the swept value when exactly one numeric key is swept.
   if (spec.grid_keys.size() != 1 || variant_order.empty()) return;
   const std::string key = spec.grid_keys[0];
+  // Explicit variants without the swept key (a blind control) are in the tables, not on the x axis.
+  std::vector<std::string> on_axis;
+  for (const std::string& variant : variant_order) {
+    if (by_variant[variant].front()["overrides"].contains(key)) on_axis.push_back(variant);
+  }
+  if (on_axis.empty()) return;
+  auto x_of = [&](const std::string& variant) {
+    return std::strtod(by_variant[variant].front()["overrides"][key].get<std::string>().c_str(),
+                       nullptr);
+  };
   auto panel = [&](const std::string& title, const std::string& y_label, auto value) {
     std::map<int, plot::Series> seeds;
-    plot::Series avg{"mean over seeds", plot::SeriesColor(0), {}, {}};
-    for (const std::string& variant : variant_order) {
+    plot::Series avg{"mean over seeds", plot::SeriesColor(0), {}, {}, {}, {}};
+    for (const std::string& variant : on_axis) {
       double x = std::nan(""), sum = 0;
       for (const auto& r : by_variant[variant]) {
         x = std::strtod(r["overrides"][key].get<std::string>().c_str(), nullptr);
@@ -310,7 +373,22 @@ void WriteSweepSummary(const SweepSpec& spec, const SweepOptions& o) {
     for (auto& [seed, s] : seeds) p.series.push_back(s);
     return p;
   };
+  // Fall rate per suite entry: seeds pooled, with the pooled count's 95 % interval.
+  plot::Panel per_entry{"fall rate per suite entry (seeds pooled, 95 % interval)", key,
+                        "share of episodes", {}, 0.0};
+  for (size_t k = 0; k < spec.suite.size(); ++k) {
+    plot::Series s{spec.suite[k].name, plot::SeriesColor(static_cast<int>(k)), {}, {}, {}, {}};
+    for (const std::string& variant : on_axis) {
+      const PooledRate pooled = PoolFallRate(by_variant[variant], spec.suite[k].name);
+      s.x.push_back(x_of(variant));
+      s.y.push_back(pooled.rate);
+      s.lower.push_back(pooled.low);
+      s.upper.push_back(pooled.high);
+    }
+    per_entry.series.push_back(s);
+  }
   const std::vector<plot::Panel> panels = {
+      per_entry,
       panel("suite fall rate", "share of episodes",
             [](const nlohmann::json& r) { return SuiteMean(r, "fall_rate"); }),
       panel("suite linear velocity error", "m/s",

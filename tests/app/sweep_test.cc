@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -118,7 +119,12 @@ TEST_F(SweepTest, FailedRunIsRecordedFinishedRunIsSkippedOnResume) {
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 3);  // header + 2 runs
-  EXPECT_TRUE(fs::exists(out / "summary.md"));
+  std::ifstream md_file(out / "summary.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  // The per-entry table pools the seeds' episodes: 2 episodes, a 0 or 50 or 100 % rate.
+  EXPECT_NE(md.find("Fall rate per suite entry"), std::string::npos) << md;
+  EXPECT_NE(md.find("| variant | short |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| heightmap.source=ground_truth | "), std::string::npos) << md;
 
   const auto trained = fs::last_write_time(ok / "train" / "checkpoint.h5");
   EXPECT_EQ(RunHmloco(args), 1);
