@@ -107,7 +107,7 @@ struct HeightmapConfig {
 };
 
 struct CommandConfig {
-  double vx_min = -1.0, vx_max = 1.0;   // m/s
+  double vx_min = 0.0, vx_max = 1.0;    // m/s (forward; configs/env/default.yaml)
   double vy_min = -0.5, vy_max = 0.5;   // m/s
   double wz_min = -1.0, wz_max = 1.0;   // rad/s
   double resample_s = 10.0;             // resampling period

@@ -74,11 +74,12 @@ void ValidateDepthCameraConfig(const DepthCameraConfig& config, const std::strin
   ValidateRayConfig(config.rays, prefix);
   if (config.width < 1) throw ConfigError(prefix + ".width", "must be >= 1");
   if (config.height < 1) throw ConfigError(prefix + ".height", "must be >= 1");
-  if (!(config.hfov_deg > 0.0 && config.hfov_deg < 180.0)) {
-    throw ConfigError(prefix + ".hfov_deg", "must be in (0, 180), got " + Str(config.hfov_deg));
+  // The same bounds as the YAML reader's (app/config/perception_config_loader.cc).
+  if (!(config.hfov_deg >= 1.0 && config.hfov_deg <= 179.0)) {
+    throw ConfigError(prefix + ".hfov_deg", "must be in [1, 179], got " + Str(config.hfov_deg));
   }
-  if (!(config.vfov_deg > 0.0 && config.vfov_deg < 180.0)) {
-    throw ConfigError(prefix + ".vfov_deg", "must be in (0, 180), got " + Str(config.vfov_deg));
+  if (!(config.vfov_deg >= 1.0 && config.vfov_deg <= 179.0)) {
+    throw ConfigError(prefix + ".vfov_deg", "must be in [1, 179], got " + Str(config.vfov_deg));
   }
   RequireNonNegative(config.min_range, prefix + ".min_range");
   RequirePositive(config.max_range, prefix + ".max_range");
@@ -137,8 +138,8 @@ void ValidateDepthNoiseConfig(const DepthNoiseConfig& config, const std::string&
   RequirePositive(config.stereo_baseline, prefix + ".stereo_baseline");
   RequireNonNegative(config.stereo_subpixel, prefix + ".stereo_subpixel");
   if (config.native_width < 1) throw ConfigError(prefix + ".native_width", "must be >= 1");
-  if (!(config.native_hfov_deg > 0.0 && config.native_hfov_deg < 180.0)) {
-    throw ConfigError(prefix + ".native_hfov_deg", "must be in (0, 180)");
+  if (!(config.native_hfov_deg >= 1.0 && config.native_hfov_deg <= 179.0)) {
+    throw ConfigError(prefix + ".native_hfov_deg", "must be in [1, 179]");
   }
   RequireProbability(config.occlusion_max_share, prefix + ".occlusion_max_share");
   if (config.occlusion_max_blobs < 1) {

@@ -22,6 +22,10 @@ void Adam::Step() {
   const double t = static_cast<double>(step_count_);
   const Scalar b1 = static_cast<Scalar>(options_.beta1);
   const Scalar b2 = static_cast<Scalar>(options_.beta2);
+  // 1 - beta in double, then rounded (as PyTorch passes value=1 - beta2): in float, 1 - float(0.999)
+  // is 1.3e-5 (relative) below 0.001, and the second moment with it.
+  const Scalar one_minus_b1 = static_cast<Scalar>(1.0 - options_.beta1);
+  const Scalar one_minus_b2 = static_cast<Scalar>(1.0 - options_.beta2);
   const double bias1 = 1.0 - std::pow(options_.beta1, t);
   const double bias2 = 1.0 - std::pow(options_.beta2, t);
   // p -= lr / bias1 * m / (sqrt(v) / sqrt(bias2) + eps)
@@ -39,11 +43,11 @@ void Adam::Step() {
       p *= decay;
     }
     if (options_.weight_decay != 0.0 && !options_.decoupled_weight_decay) {
-      m = b1 * m + (Scalar(1) - b1) * (g + wd * p);
-      v = b2 * v + (Scalar(1) - b2) * (g + wd * p).square();
+      m = b1 * m + one_minus_b1 * (g + wd * p);
+      v = b2 * v + one_minus_b2 * (g + wd * p).square();
     } else {
-      m = b1 * m + (Scalar(1) - b1) * g;
-      v = b2 * v + (Scalar(1) - b2) * g.square();
+      m = b1 * m + one_minus_b1 * g;
+      v = b2 * v + one_minus_b2 * g.square();
     }
     p -= step_size * m / (v.sqrt() * inv_sqrt_bias2 + eps);
   }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -208,6 +209,30 @@ TEST(ConfigErrors, UnknownKeyWrongTypeOutOfRangeNameFilePathAndValue) {
   EXPECT_EQ(message.find("good_child.yaml"), std::string::npos) << message;
 }
 
+TEST(ConfigErrors, CrossFieldChecksAndSizeBoundsNameTheKey) {
+  const std::string env = DefaultEnvConfigPath();
+  // A joint listed twice would get two actions.
+  const std::string twice = WriteConfig(
+      "joint_twice.yaml", "defaults: [" + env + "]\nrobot:\n  joints:\n"
+      "    - {name: left_knee, default_pos: 0.3, kp: 150, kd: 4}\n"
+      "    - {name: left_knee, default_pos: 0.3, kp: 150, kd: 4}\n");
+  ExpectMentions(LoadError(twice),
+                 {"joint_twice.yaml", "robot.joints[1].name", "left_knee", "twice", "joints[0]"});
+  // A grid that would exhaust memory, and one that reads outside the terrain.
+  ExpectMentions(LoadError(env, {"heightmap.resolution=0.002"}),
+                 {"--set heightmap.resolution=0.002", "heightmap.resolution", "points"});
+  ExpectMentions(LoadError(env, {"heightmap.length=5"}),
+                 {"--set heightmap.length=5", "heightmap.length", "terrain.border"});
+  EXPECT_NO_THROW(LoadAppConfig(env, {"heightmap.length=5", "terrain.border=3"}));
+  EXPECT_NO_THROW(LoadAppConfig(env, {"heightmap.length=5", "terrain.mode=plane"}));
+  // Networks and rollouts that would not fit in memory.
+  ExpectMentions(LoadError(env, {"policy.actor_hidden_dims=[512, 100000000]"}),
+                 {"policy.actor_hidden_dims", "layer 1", "100000000"});
+  ExpectMentions(LoadError(env, {"env.num_envs=1000000"}),
+                 {"--set env.num_envs=1000000", "env.num_envs", "ppo.num_steps_per_env",
+                  "transitions"});
+}
+
 TEST(ConfigErrors, ConstructorErrorsAreRethrownWithTheFile) {
   const std::string small = RepoPath("tests/data/env_small.yaml");
   const std::string lava = WriteConfig(
@@ -364,6 +389,23 @@ TEST(ConfigDump, DumpRoundTripsToTheSameEnvConfig) {
   EXPECT_EQ(d.env.commands.vx_min, 0.0);
   EXPECT_EQ(d.env.robot.joints.size(), 23u);
   EXPECT_EQ(d.env.rewards.size(), 16u);
+}
+
+// The struct defaults and configs/env/default.yaml describe one default: every scalar section
+// the YAML sets (sim, terrain, heightmap, commands, terminations, env) reads the same from an
+// empty config, so code that builds an EnvConfig{} gets what the documented file says.
+TEST(ConfigDefaults, StructDefaultsEqualTheDefaultYaml) {
+  const std::string empty = WriteConfig("empty_defaults.yaml", "");
+  std::istringstream from_yaml(Describe(LoadAppConfig(DefaultEnvConfigPath(), {}).env));
+  std::istringstream from_struct(Describe(LoadAppConfig(empty, {}).env));
+  std::map<std::string, std::string> yaml_lines, struct_lines;
+  for (std::string line; std::getline(from_yaml, line);) yaml_lines[line.substr(0, line.find(' '))] = line;
+  for (std::string line; std::getline(from_struct, line);) {
+    struct_lines[line.substr(0, line.find(' '))] = line;
+  }
+  for (const char* section : {"env", "sim", "terrain", "heightmap", "commands", "terminations"}) {
+    EXPECT_EQ(struct_lines[section], yaml_lines[section]) << section;
+  }
 }
 
 }  // namespace
