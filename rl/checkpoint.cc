@@ -132,6 +132,17 @@ void ReadNormalizer(const H5::Group& parent, const std::string& name, const std:
     Fail(path, "normalizer/" + name + " has dim " + std::to_string(mean.size()) + ", expected " +
                    std::to_string(n->dim()));
   }
+  // The settings the statistics were used with: a file from another tool (or a future build)
+  // with another epsilon or clip would normalize differently, so it is refused, not re-read.
+  for (const auto& [field, ours] : {std::pair<std::string, double>{"epsilon", n->epsilon()},
+                                    std::pair<std::string, double>{"clip", n->clip()}}) {
+    if (!nn::HasAttribute(g, field)) continue;  // files before the attribute
+    const double theirs = nn::ReadDoubleAttribute(g, field, path);
+    if (theirs != ours) {
+      Fail(path, "normalizer/" + name + " " + field + " is " + std::to_string(theirs) +
+                     " in the file; this build normalizes with " + std::to_string(ours));
+    }
+  }
   n->SetState(mean, var, nn::ReadDoubleAttribute(g, "count", path));
 }
 

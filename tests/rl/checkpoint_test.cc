@@ -3,6 +3,7 @@
 // by a crash mid-save does not touch the previous checkpoint.
 #include "rl/checkpoint.h"
 
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -138,6 +139,31 @@ TEST_F(CheckpointTest, WrongShapeGivesAnErrorNamingTheFile) {
     EXPECT_EQ(std::string(e.what()).rfind(Path("junk.h5"), 0), 0u) << e.what();
   }
   EXPECT_THROW(LoadPolicy(Path("missing.h5")), std::runtime_error);
+}
+
+TEST_F(CheckpointTest, NormalizerSettingsOtherThanThisBuildsAreRefused) {
+  testing::PointMassEnv env(env_config_);
+  OnPolicyRunner runner(&env, policy_, ppo_, 3);
+  const std::string path = Path("model.h5");
+  SaveRunnerCheckpoint(path, runner, "", "", {});
+  EXPECT_NO_THROW(LoadPolicy(path));
+  {
+    H5::H5File file(path, H5F_ACC_RDWR);
+    H5::Group g = file.openGroup("normalizer").openGroup("actor_obs");
+    g.removeAttr("epsilon");
+    const H5::DataSpace scalar;
+    const double other = 1e-8;
+    g.createAttribute("epsilon", H5::PredType::NATIVE_DOUBLE, scalar)
+        .write(H5::PredType::NATIVE_DOUBLE, &other);
+  }
+  try {
+    LoadPolicy(path);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(path, 0), 0u) << msg;
+    EXPECT_NE(msg.find("normalizer/actor_obs epsilon"), std::string::npos) << msg;
+  }
 }
 
 TEST_F(CheckpointTest, CrashMidSaveKeepsThePreviousCheckpoint) {
