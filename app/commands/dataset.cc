@@ -25,6 +25,7 @@
 #include "app/run_directory.h"
 #include "envs/scene.h"
 #include "perception/dataset/dataset_reader.h"
+#include "perception/dataset/dataset_split.h"
 #include "perception/dataset/dataset_recorder.h"
 #include "perception/dataset/dataset_writer.h"
 #include "perception/dataset/motion_driver.h"
@@ -180,6 +181,17 @@ void RunDataset(const DatasetOptions& o) {
   metadata.checkpoint = o.checkpoint;
   if (const auto parent = std::filesystem::path(o.out).parent_path(); !parent.empty()) {
     std::filesystem::create_directories(parent);
+  }
+  // Said now, not hours later by pretrain-ae: the split needs episodes for validation.
+  const int episodes = (config.dataset.samples + config.dataset.sequence_length - 1) /
+                       config.dataset.sequence_length;
+  const EpisodeSplit split = MakeEpisodeSplit(episodes, config.dataset.train_share,
+                                              config.dataset.val_share, config.dataset.split_seed);
+  if (split.val.empty() || split.train.empty()) {
+    spdlog::warn("dataset: {} episodes ({} frames of {}) leave the {} split empty: pretrain-ae "
+                 "and train-eds will refuse this file (record at least 3 episodes)",
+                 episodes, config.dataset.samples, config.dataset.sequence_length,
+                 split.train.empty() ? "train" : "validation");
   }
   spdlog::info("dataset: {} frames ({} envs, {} frames per episode, driver {}) -> {}",
                config.dataset.samples, driver->num_envs(), config.dataset.sequence_length,
