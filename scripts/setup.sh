@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libhdf5-dev libspdlog-dev libfmt-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libpng-dev
   libosmesa6-dev ffmpeg               # headless rendering and video encoding
+  python3-h5py python3-numpy          # scripts/policy_act.py (docs/policy-format.md) and its test
 )
 missing=()
 for p in "${packages[@]}"; do
