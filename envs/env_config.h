@@ -26,7 +26,6 @@ struct SimConfig {
   double dt = 0.005;   // physics step (s)
   int decimation = 4;  // physics steps per control step (50 Hz control)
   int iterations = 10;          // MuJoCo solver iterations (mjOption.iterations)
-  int ls_iterations = 10;       // line-search iterations (mjOption.noslip... kept for the solver)
   std::string solver = "newton";  // newton | cg | pgs
   std::string cone = "pyramidal";  // pyramidal | elliptic
   // Sphere-heightfield contacts in closed form instead of MuJoCo's prism + MPR
@@ -49,7 +48,6 @@ struct RobotConfig {
   std::string base_body = "pelvis";
   std::string torso_body = "torso_link";
   std::vector<std::string> foot_bodies = {"left_ankle_roll_link", "right_ankle_roll_link"};
-  std::string imu_site = "imu";
 };
 
 // Terrain types, one column each in the tile grid.

@@ -53,7 +53,6 @@ std::string SceneXml(const SimConfig& sim, const TerrainMap& terrain,
   x.precision(17);
   x << "<mujoco model=\"hmloco_scene\">\n"
     << "  <compiler angle=\"radian\"/>\n"
-    // 2.2.2 has no line-search iteration option: sim.ls_iterations has no MJCF counterpart.
     << "  <option timestep=\"" << sim.dt << "\" iterations=\"" << sim.iterations << "\" solver=\""
     << SolverKeyword(sim.solver) << "\" cone=\"" << sim.cone
     << "\"/>\n"

@@ -1,5 +1,7 @@
 #include "app/config/config_reader.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -50,6 +52,13 @@ YAML::Node ConfigReader::Lookup(const std::string& key) {
   if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& map = node_;  // const lookup: never inserts the key
   return map[key];
+}
+
+void ConfigReader::Retired(const std::string& key, const std::string& why) {
+  if (Lookup(key).IsDefined()) {
+    spdlog::debug("{}: {} is retired and ignored ({})", doc_.OriginOf(KeyPath(key)), KeyPath(key),
+                  why);
+  }
 }
 
 void ConfigReader::Get(const std::string& key, bool* out) {

@@ -46,6 +46,9 @@ class ConfigReader {
   void ForEach(const std::string& key, const std::function<void(ConfigReader&, int)>& read);
   // The raw node of a key, marked as read (for free-form maps such as reward parameters).
   YAML::Node Raw(const std::string& key);
+  // A key that no longer does anything but that older configs (and every checkpoint's
+  // config) still hold: accepted and ignored, with `why` in the debug log.
+  void Retired(const std::string& key, const std::string& why);
 
   // Throws for every key of this mapping that was present but never read. Readers made by
   // ForEach finish themselves; call Finish() on each Child.

@@ -10,7 +10,7 @@ void ReadSim(ConfigReader r, SimConfig* c) {
   r.Get("dt", &c->dt, 1e-5, 0.1);
   r.Get("decimation", &c->decimation, 1, 100);
   r.Get("iterations", &c->iterations, 1, 1000);
-  r.Get("ls_iterations", &c->ls_iterations, 1, 1000);
+  r.Retired("ls_iterations", "MuJoCo 2.2.2 has no line-search iteration option");
   r.GetChoice("solver", &c->solver, {"newton", "cg", "pgs"});
   r.GetChoice("cone", &c->cone, {"pyramidal", "elliptic"});
   r.Get("analytic_sphere_hfield", &c->analytic_sphere_hfield);
@@ -24,7 +24,8 @@ void ReadRobot(ConfigReader r, RobotConfig* c) {
   r.Get("base_body", &c->base_body);
   r.Get("torso_body", &c->torso_body);
   r.Get("foot_bodies", &c->foot_bodies);
-  r.Get("imu_site", &c->imu_site);
+  r.Retired("imu_site", "the base velocities are the pelvis free joint's; no observation reads "
+                        "the torso IMU (docs/policy-format.md)");
   if (r.Has("joints")) {
     c->joints.clear();
     r.ForEach("joints", [&](ConfigReader& j, int) {

@@ -13,7 +13,6 @@ sim:
   dt: 0.005
   decimation: 4           # 50 Hz control
   iterations: 10
-  ls_iterations: 10
   solver: newton
   cone: pyramidal
   analytic_sphere_hfield: false   # closed-form foot contacts on heightfields (bench env --analytic-ab)

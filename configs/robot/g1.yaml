@@ -8,7 +8,6 @@ robot:
   base_body: pelvis
   torso_body: torso_link
   foot_bodies: [left_ankle_roll_link, right_ankle_roll_link]
-  imu_site: imu
   joints:
     - {name: left_hip_pitch, default_pos: -0.1, kp: 100, kd: 2}
     - {name: left_hip_roll, default_pos: 0.0, kp: 100, kd: 2}

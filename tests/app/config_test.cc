@@ -36,6 +36,8 @@ std::string WriteConfig(const std::string& name, const std::string& text) {
 }
 
 // The message of the ConfigFileError that loading throws (fails the test if none).
+std::string Describe(const EnvConfig& c);
+
 std::string LoadError(const std::string& path, const std::vector<std::string>& overrides = {}) {
   try {
     LoadAppConfig(path, overrides);
@@ -233,6 +235,18 @@ TEST(ConfigErrors, CrossFieldChecksAndSizeBoundsNameTheKey) {
                   "transitions"});
 }
 
+TEST(ConfigErrors, RetiredKeysOfOlderConfigsAreAcceptedAndDoNothing) {
+  // Every checkpoint written before their retirement holds sim.ls_iterations and robot.imu_site.
+  const std::string old = WriteConfig(
+      "retired.yaml", "defaults: [" + DefaultEnvConfigPath() + "]\nsim:\n  ls_iterations: 3\n"
+      "robot:\n  imu_site: imu\n");
+  EXPECT_EQ(Describe(LoadAppConfig(old, {}).env),
+            Describe(LoadAppConfig(DefaultEnvConfigPath(), {}).env));
+  // A misspelt key is still an error.
+  ExpectMentions(LoadError(DefaultEnvConfigPath(), {"sim.ls_iteration=3"}),
+                 {"sim.ls_iteration", "unknown key"});
+}
+
 TEST(ConfigErrors, ConstructorErrorsAreRethrownWithTheFile) {
   const std::string small = RepoPath("tests/data/env_small.yaml");
   const std::string lava = WriteConfig(
@@ -310,11 +324,11 @@ std::string Describe(const EnvConfig& c) {
   o << "env " << c.num_envs << " " << c.seed << " " << c.threads << " " << c.episode_length_s
     << "\n";
   const SimConfig& s = c.sim;
-  o << "sim " << s.dt << " " << s.decimation << " " << s.iterations << " " << s.ls_iterations
+  o << "sim " << s.dt << " " << s.decimation << " " << s.iterations
     << " " << s.solver << " " << s.cone << "\n";
   const RobotConfig& r = c.robot;
   o << "robot " << r.mjcf << " " << r.action_scale << " " << r.spawn_height << " " << r.base_body
-    << " " << r.torso_body << " " << r.imu_site;
+    << " " << r.torso_body;
   for (const auto& f : r.foot_bodies) o << " " << f;
   for (const auto& j : r.joints) o << " (" << j.name << " " << j.default_pos << " " << j.kp << " " << j.kd << ")";
   const TerrainConfig& t = c.terrain;
