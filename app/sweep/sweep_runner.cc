@@ -23,6 +23,12 @@
 namespace hmloco::app {
 namespace {
 
+std::string Joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
 namespace fs = std::filesystem;
 
 std::string Binary(const SweepOptions& o) {
@@ -45,8 +51,8 @@ std::vector<std::string> TrainArgs(const SweepSpec& spec, const SweepRun& run,
     args.push_back(spec.init_from);
   }
   if (!spec.init_zero.empty()) {
-    std::string terms;
-    for (const std::string& t : spec.init_zero) terms += (terms.empty() ? "" : ",") + t;
+    std::string terms = Joined(spec.init_zero);
+    terms.erase(std::remove(terms.begin(), terms.end(), ' '), terms.end());  // one CLI value
     args.push_back("--init-zero");
     args.push_back(terms);
   }
@@ -293,7 +299,9 @@ void WriteSweepSummary(const SweepSpec& spec, const SweepOptions& o) {
   md << "Sweep `" << spec.file << "`: " << spec.runs.size() << " runs, base `" << spec.base
      << "`, budget " << (spec.iterations ? std::to_string(spec.iterations) + " iterations" : "the base's")
      << (spec.wall_clock_s > 0 ? " or " + std::to_string(static_cast<int>(spec.wall_clock_s)) + " s" : "")
-     << (spec.init_from.empty() ? "" : ", from `" + spec.init_from + "`") << ", " << spec.eval_episodes
+     << (spec.init_from.empty() ? "" : ", from `" + spec.init_from + "`")
+     << (spec.init_zero.empty() ? "" : " with " + Joined(spec.init_zero) + " reset to zero") << ", "
+     << spec.eval_episodes
      << " episodes per suite entry. Cells: mean over seeds [seed range].\n\n";
   md << "| variant | seeds ok | terrain level | train fall rate | suite fall rate | suite lin. "
         "error | suite ang. error |\n|---|---|---|---|---|---|---|\n";
