@@ -367,9 +367,11 @@ void WriteSweepSummary(const SweepSpec& spec, const SweepOptions& o) {
       for (const auto& r : by_variant[variant]) {
         x = std::strtod(r["overrides"][key].get<std::string>().c_str(), nullptr);
         const int seed = r["seed"].get<int>();
+        if (!seeds.count(seed)) {  // one color per seed, fixed when its series starts
+          seeds[seed].name = "seed " + std::to_string(seed);
+          seeds[seed].color = plot::SeriesColor(static_cast<int>(seeds.size()));
+        }
         auto& s = seeds[seed];
-        s.name = "seed " + std::to_string(seed);
-        s.color = plot::SeriesColor(1 + static_cast<int>(seeds.size()));
         s.x.push_back(x);
         s.y.push_back(value(r));
         sum += value(r);
@@ -382,7 +384,7 @@ void WriteSweepSummary(const SweepSpec& spec, const SweepOptions& o) {
     return p;
   };
   // Fall rate per suite entry: seeds pooled, with the pooled count's 95 % interval.
-  plot::Panel per_entry{"fall rate per suite entry (seeds pooled, 95 % interval)", key,
+  plot::Panel per_entry{"fall rate per terrain (seeds pooled, 95 % CI)", key,
                         "share of episodes", {}, 0.0};
   for (size_t k = 0; k < spec.suite.size(); ++k) {
     plot::Series s{spec.suite[k].name, plot::SeriesColor(static_cast<int>(k)), {}, {}, {}, {}};

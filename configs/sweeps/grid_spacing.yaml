@@ -6,7 +6,7 @@
 # machine, so the study is a short fine-tune at equal budget: every variant starts from the
 # terrain walker (terrain_walk.h5: its legs know stairs and boxes) with its heightmap columns
 # reset to zero (init_zero: the 7 cm variant does not inherit the trained 7 cm heightmap), and
-# has 400 iterations (~13 min here) to learn to read its own grid, on the stage-2 terrain mix
+# has 400 iterations (7.5-15 min here) to learn to read its own grid, on the stage-2 terrain mix
 # with start levels up to 5 (15 cm stairs). What it measures: how well each grid can be learned
 # by a policy that already walks, not what a policy trained from scratch reaches with it. A
 # blind variant (no heightmap in the actor) trains beside them as the control.
