@@ -16,6 +16,7 @@
 #include "app/atomic_file.h"
 #include "app/cli_checks.h"
 #include "app/commands/command.h"
+#include "app/config/yaml_document.h"
 #include "app/env_factory.h"
 #include "app/format.h"
 #include "app/interrupt.h"
@@ -159,10 +160,31 @@ struct DatasetOptions {
   std::string checkpoint;
 };
 
+// With --checkpoint, the env sections the policy's contract fixes (robot, physics, observations,
+// commands, heightmap grid, terminations) come from the checkpoint's own config, the rest
+// (terrain, envs, sensors, recording) from the dataset config; --set still has the last word.
+ConfigOptions WithThePolicysEnv(const DatasetOptions& o) {
+  ConfigOptions options = o.config;
+  if (o.checkpoint.empty()) return options;
+  const YamlDocument trained = YamlDocument::FromString(
+      rl::ReadCheckpointInfo(o.checkpoint).config_text, o.checkpoint + " (its config)");
+  std::vector<std::string> sections;
+  for (const char* section : {"robot", "sim", "observations", "commands", "heightmap",
+                              "terminations"}) {
+    const YAML::Node node = trained.root()[section];
+    if (!node) continue;
+    YAML::Emitter flow;
+    flow << YAML::Flow << node;
+    sections.push_back(std::string(section) + "=" + flow.c_str());
+  }
+  options.overrides.insert(options.overrides.begin(), sections.begin(), sections.end());
+  return options;
+}
+
 void RunDataset(const DatasetOptions& o) {
   InstallConsoleLogger();
   RequireDistinctFiles({"--out", o.out}, {{"--checkpoint", o.checkpoint}});
-  AppConfig config = o.config.Load();
+  AppConfig config = WithThePolicysEnv(o).Load();
   if (o.samples > 0) config.dataset.samples = o.samples;
   std::unique_ptr<MotionDriver> driver;
   try {
