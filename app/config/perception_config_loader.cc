@@ -97,6 +97,8 @@ void ReadLidarNoise(ConfigReader r, LidarNoiseConfig* c) {
 
 void ReadWalk(ConfigReader r, ScriptedWalkConfig* c) {
   r.Get("height", &c->height, 0.0, 10.0);
+  r.Get("height_jitter", &c->height_jitter, 0.0, 10.0);
+  r.Get("pitch_jitter", &c->pitch_jitter, 0.0, 1.0);
   r.Get("vx_min", &c->vx_min, -10.0, 10.0);
   r.Get("vx_max", &c->vx_max, -10.0, 10.0);
   r.Get("vy_max", &c->vy_max, 0.0, 10.0);

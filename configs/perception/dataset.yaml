@@ -53,6 +53,8 @@ dataset:
   preview_frames: 4
   walk:
     height: 0.75         # base above the smoothed ground
+    height_jitter: 0.0   # per-episode base height offset, uniform +-m (e.g. 0.05)
+    pitch_jitter: 0.0    # per-episode pitch offset, uniform +-rad (e.g. 0.05)
     vx_min: 0.2
     vx_max: 1.0
     vy_max: 0.3

@@ -27,6 +27,10 @@ void ValidateDatasetConfig(const DatasetConfig& c) {
   Require(c.preview_frames >= 0, "preview_frames", c.preview_frames, "must be >= 0");
   const ScriptedWalkConfig& w = c.walk;
   Require(w.height > 0, "walk.height", w.height, "must be > 0");
+  Require(w.height_jitter >= 0 && w.height_jitter < w.height, "walk.height_jitter",
+          w.height_jitter, "must be in [0, walk.height)");
+  Require(w.pitch_jitter >= 0 && w.pitch_jitter <= 0.5, "walk.pitch_jitter", w.pitch_jitter,
+          "must be in [0, 0.5] rad");
   Require(w.vx_min <= w.vx_max, "walk.vx_min", w.vx_min, "must be <= walk.vx_max");
   Require(w.vy_max >= 0, "walk.vy_max", w.vy_max, "must be >= 0");
   Require(w.wz_max >= 0, "walk.wz_max", w.wz_max, "must be >= 0");

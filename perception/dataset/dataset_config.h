@@ -13,6 +13,11 @@ namespace hmloco {
 // and arms swing in a periodic pattern. Poses are set kinematically (no physics).
 struct ScriptedWalkConfig {
   double height = 0.75;                 // m: base above the ground estimate
+  // Per-episode offsets drawn uniformly in +-jitter (0: none, the same walk as before them): a
+  // sensor height and pitch that vary, so a model trained on the data cannot learn them as a
+  // prior (a closed-loop policy walks lower and leans more than the scripted walk).
+  double height_jitter = 0.0;           // m
+  double pitch_jitter = 0.0;            // rad
   double vx_min = 0.2, vx_max = 1.0;    // m/s, forward speed commands
   double vy_max = 0.3;                  // m/s, lateral commands in [-vy_max, vy_max]
   double wz_max = 0.8;                  // rad/s, yaw-rate commands in [-wz_max, wz_max]

@@ -87,6 +87,10 @@ void ScriptedWalk::Reset(const Eigen::Vector2d& xy, double yaw,
   half_ = region_half;
   phase_ = rng.Uniform();
   DrawTarget(rng);
+  // Drawn only when asked for, so a walk without jitter keeps its random stream.
+  const ScriptedWalkConfig& c = config_;
+  height_offset_ = c.height_jitter > 0 ? rng.Uniform(-c.height_jitter, c.height_jitter) : 0.0;
+  pitch_offset_ = c.pitch_jitter > 0 ? rng.Uniform(-c.pitch_jitter, c.pitch_jitter) : 0.0;
   command_ = target_;
   ground_ = RawGround(xy.x(), xy.y());
   for (int i = 0; i < m_->nq; ++i) d->qpos[i] = m_->qpos0[i];
@@ -155,9 +159,10 @@ void ScriptedWalk::WritePose(mjData* d) {
   const double speed = std::hypot(command_.x(), command_.y());
   const double s = std::min(1.0, speed / 0.5);  // gait amplitude grows with speed
   const double th = 2.0 * M_PI * phase_;
-  const double z = ground_ + c.height + s * c.bob_amplitude * std::cos(2.0 * th);
+  const double z = ground_ + c.height + height_offset_ + s * c.bob_amplitude * std::cos(2.0 * th);
   const double roll = s * c.roll_amplitude * std::sin(th);
-  const double pitch = s * c.pitch_amplitude * std::sin(2.0 * th) + c.lean_per_speed * command_.x();
+  const double pitch = s * c.pitch_amplitude * std::sin(2.0 * th) +
+                       c.lean_per_speed * command_.x() + pitch_offset_;
   base_.pos_w = Eigen::Vector3d(xy_.x(), xy_.y(), z);
   base_.quat_w = Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()) *
                  Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *

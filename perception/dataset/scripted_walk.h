@@ -46,6 +46,8 @@ class ScriptedWalk {
   const BaseKinematics& base() const { return base_; }
   const Eigen::Vector3d& command() const { return command_; }  // (vx, vy, wz) base/yaw frame
   double ground() const { return ground_; }                    // smoothed ground height (m)
+  double height_offset() const { return height_offset_; }      // this episode's, m
+  double pitch_offset() const { return pitch_offset_; }        // this episode's, rad
   double yaw() const { return yaw_; }
   double step_dt() const { return dt_; }
 
@@ -73,6 +75,7 @@ class ScriptedWalk {
   // Path state.
   Eigen::Vector2d xy_ = Eigen::Vector2d::Zero();
   double yaw_ = 0.0, ground_ = 0.0, phase_ = 0.0, resample_left_ = 0.0;
+  double height_offset_ = 0.0, pitch_offset_ = 0.0;  // this episode's (config jitter)
   Eigen::Vector2d center_ = Eigen::Vector2d::Zero();
   double half_ = 1e9;
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero(), target_ = Eigen::Vector3d::Zero();

@@ -393,6 +393,44 @@ TEST(ScriptedWalk, FollowsTheCommandedPathAtWalkingHeight) {
   EXPECT_NEAR(turning.yaw(), std::remainder(wz * 50 * dt, 2 * M_PI), 1e-9);
 }
 
+TEST(ScriptedWalk, HeightAndPitchJitterVaryPerEpisodeWithinTheirBounds) {
+  EnvConfig env = SmallEnv({"flat"});
+  const TerrainMap terrain(env.terrain);
+  const MjModelPtr m = BuildSceneModel(env.robot, env.sim, terrain);
+  MjDataPtr d(mj_makeData(m.get()));
+  ScriptedWalkConfig c;
+  c.vx_min = c.vx_max = 0.0;  // standing: no bob, no lean, no sway
+  c.vy_max = c.wz_max = 0.0;
+  c.height_jitter = 0.06;
+  c.pitch_jitter = 0.08;
+  ScriptedWalk walk(m.get(), env.robot, c, terrain, 0.02);
+  Rng rng(5);
+  double h_lo = 1e9, h_hi = -1e9, p_lo = 1e9, p_hi = -1e9;
+  for (int episode = 0; episode < 40; ++episode) {
+    walk.Reset(Eigen::Vector2d(0.5, -0.5), 0.0, Eigen::Vector2d::Zero(), 100.0, rng, d.get());
+    for (int k = 0; k < 5; ++k) walk.Step(rng, d.get());
+    const BaseKinematics& b = walk.base();
+    const double h = b.pos_w.z() - terrain.Height(b.pos_w.x(), b.pos_w.y());
+    // The offsets hold for the whole episode, within their bounds.
+    EXPECT_NEAR(h, c.height + walk.height_offset(), 1e-9);
+    const Eigen::Vector3d forward = b.quat_w.toRotationMatrix().col(0);
+    EXPECT_NEAR(-std::asin(forward.z()), walk.pitch_offset(), 1e-9);
+    ASSERT_LE(std::abs(walk.height_offset()), c.height_jitter);
+    ASSERT_LE(std::abs(walk.pitch_offset()), c.pitch_jitter);
+    h_lo = std::min(h_lo, walk.height_offset()), h_hi = std::max(h_hi, walk.height_offset());
+    p_lo = std::min(p_lo, walk.pitch_offset()), p_hi = std::max(p_hi, walk.pitch_offset());
+  }
+  // 40 episodes spread over most of the range.
+  EXPECT_GT(h_hi - h_lo, c.height_jitter);
+  EXPECT_GT(p_hi - p_lo, c.pitch_jitter);
+  // Without jitter: no offsets.
+  c.height_jitter = c.pitch_jitter = 0.0;
+  ScriptedWalk plain(m.get(), env.robot, c, terrain, 0.02);
+  plain.Reset(Eigen::Vector2d(0.5, -0.5), 0.0, Eigen::Vector2d::Zero(), 100.0, rng, d.get());
+  EXPECT_EQ(plain.height_offset(), 0.0);
+  EXPECT_EQ(plain.pitch_offset(), 0.0);
+}
+
 TEST(ScriptedWalk, KeepsWalkingHeightOverStairsAndStaysOnItsTile) {
   EnvConfig env = SmallEnv({"stairs_up", "slope_up"});  // level 1 = the hardest of 2
   const TerrainMap terrain(env.terrain);
