@@ -46,7 +46,7 @@ static_assert(std::size(kEndNames) == static_cast<size_t>(EpisodeEnd::kUnstable)
 
 }  // namespace
 
-VecEnv::VecEnv(const EnvConfig& config) : config_(config) {
+VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   if (config.num_envs < 1) {
     throw ConfigError("env.num_envs", "must be >= 1, got " + std::to_string(config.num_envs));
   }
@@ -70,7 +70,7 @@ VecEnv::VecEnv(const EnvConfig& config) : config_(config) {
   RewardSetup reward_setup{pd_->joint_names(), pd_->default_pos(), pd_->torque_limit()};
   rewards_ = std::make_unique<RewardManager>(config.rewards, reward_setup);
   commands_ = std::make_unique<CommandSampler>(config.commands);
-  curriculum_ = std::make_unique<TerrainCurriculum>(*terrain_, config.terrain, n);
+  curriculum_ = std::make_unique<TerrainCurriculum>(*terrain_, config.terrain, n, first_env_index);
 
   spec_.heightmap_grid = HeightmapGrid::FromConfig(config.heightmap);
   const int num_points = spec_.heightmap_grid.num_points();
@@ -99,7 +99,7 @@ VecEnv::VecEnv(const EnvConfig& config) : config_(config) {
   slots_.resize(n);
   for (int i = 0; i < n; ++i) {
     updater_->Allocate(&states_[i]);
-    slots_[i].rng.Seed(static_cast<uint64_t>(config.seed) + static_cast<uint64_t>(i));
+    slots_[i].rng.Seed(static_cast<uint64_t>(config.seed) + static_cast<uint64_t>(first_env_index + i));
     slots_[i].ended_term_sums.setZero(rewards_->num_terms());
   }
   rewards_->Allocate(n);
@@ -109,7 +109,7 @@ VecEnv::VecEnv(const EnvConfig& config) : config_(config) {
   heightmap_.setZero(num_points, n);
   heightmap_gt_ = &heightmap_;
   heightmap_context_ = {model_.get(), &data_, &states_, terrain_.get(), &spec_.heightmap_grid,
-                        &config_.heightmap, n, static_cast<unsigned>(config.seed),
+                        &config_.heightmap, n, static_cast<unsigned>(config.seed + first_env_index),
                         config.sim.dt * config.sim.decimation, threads_};
   if (policy_heightmap) {
     heightmap_source_ = MakeHeightmapSource(config.heightmap.source, heightmap_context_);

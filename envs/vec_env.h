@@ -59,8 +59,11 @@ struct EnvMirrors {
 
 class VecEnv : public VecEnvInterface {
  public:
-  // Throws ConfigError naming the config path of any invalid setting.
-  explicit VecEnv(const EnvConfig& config);
+  // Throws ConfigError naming the config path of any invalid setting. The envs are envs
+  // [first_env_index, + num_envs) of a larger job (one rank of a data-parallel training): seeds
+  // and terrain columns follow the job index, so two ranks of N envs run what one process of 2N
+  // envs would.
+  explicit VecEnv(const EnvConfig& config, int first_env_index = 0);
   ~VecEnv() override;
 
   const EnvSpec& spec() const { return spec_; }

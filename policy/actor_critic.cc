@@ -93,11 +93,30 @@ const Eigen::MatrixXf& ActorCritic::PrepareCriticInput(const Eigen::MatrixXf& ob
 
 void ActorCritic::Act(const Eigen::MatrixXf& actor_obs, const Eigen::MatrixXf& critic_obs,
                       std::mt19937_64& rng, bool update_normalizers) {
+  noise_.resize(action_dim_, actor_obs.cols());
+  for (Eigen::Index b = 0; b < noise_.cols(); ++b) {
+    for (int i = 0; i < action_dim_; ++i) noise_(i, b) = static_cast<float>(nn::StandardNormal(rng));
+  }
+  ActWithNoise(actor_obs, critic_obs, noise_, update_normalizers);
+}
+
+void ActorCritic::ActWithNoise(const Eigen::MatrixXf& actor_obs, const Eigen::MatrixXf& critic_obs,
+                               const Eigen::MatrixXf& noise, bool update_normalizers) {
   const Eigen::MatrixXf& actor_in = PrepareActorInput(actor_obs, update_normalizers);
   const Eigen::MatrixXf& critic_in = PrepareCriticInput(critic_obs, update_normalizers);
   action_mean_ = &actor_->Forward(actor_in);
   values_ = &critic_->Forward(critic_in);
-  const Eigen::Index batch = actor_in.cols();
+  if (noise.rows() != action_dim_ || noise.cols() != actor_in.cols()) {
+    throw std::invalid_argument("ActorCritic::ActWithNoise: noise is " +
+                                std::to_string(noise.rows()) + " x " + std::to_string(noise.cols()) +
+                                ", expected " + std::to_string(action_dim_) + " x " +
+                                std::to_string(actor_in.cols()));
+  }
+  SampleActions(noise);
+}
+
+void ActorCritic::SampleActions(const Eigen::MatrixXf& noise) {
+  const Eigen::Index batch = noise.cols();
   actions_.resize(action_dim_, batch);
   log_prob_.resize(1, batch);
   const float constant =
@@ -106,12 +125,17 @@ void ActorCritic::Act(const Eigen::MatrixXf& actor_obs, const Eigen::MatrixXf& c
   for (Eigen::Index b = 0; b < batch; ++b) {
     float sq = 0.0f;
     for (int i = 0; i < action_dim_; ++i) {
-      const float z = static_cast<float>(nn::StandardNormal(rng));
+      const float z = noise(i, b);
       actions_(i, b) = (*action_mean_)(i, b) + action_std_[i] * z;
       sq += z * z;
     }
     log_prob_(0, b) = -0.5f * sq + constant;
   }
+}
+
+void ActorCritic::SetNormalizerReducer(const MomentsReducer& reducer) {
+  if (actor_normalizer_) actor_normalizer_->set_moments_reducer(reducer);
+  if (critic_normalizer_) critic_normalizer_->set_moments_reducer(reducer);
 }
 
 const Eigen::MatrixXf& ActorCritic::Value(const Eigen::MatrixXf& critic_obs) {

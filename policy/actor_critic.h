@@ -56,6 +56,10 @@ class ActorCritic {
   // actions = mean + std * N(0, 1) with draws from rng in column-major order.
   void Act(const Eigen::MatrixXf& actor_obs, const Eigen::MatrixXf& critic_obs,
            std::mt19937_64& rng, bool update_normalizers = true);
+  // The same with the standard-normal draws given: noise (action_dim x batch), so that each env
+  // can draw from its own stream (a data-parallel job reproduces a single process's samples).
+  void ActWithNoise(const Eigen::MatrixXf& actor_obs, const Eigen::MatrixXf& critic_obs,
+                    const Eigen::MatrixXf& noise, bool update_normalizers = true);
   const Eigen::MatrixXf& actions() const { return actions_; }            // (action_dim x batch)
   const Eigen::MatrixXf& action_mean() const { return *action_mean_; }   // (action_dim x batch)
   const Eigen::MatrixXf& actions_log_prob() const { return log_prob_; }  // (1 x batch)
@@ -105,10 +109,14 @@ class ActorCritic {
   ObservationNormalizer* critic_normalizer() { return critic_normalizer_.get(); }
   const ObservationNormalizer* actor_normalizer() const { return actor_normalizer_.get(); }
   const ObservationNormalizer* critic_normalizer() const { return critic_normalizer_.get(); }
+  // Installs `reducer` on both normalizers (a data-parallel job's sum over ranks).
+  void SetNormalizerReducer(const MomentsReducer& reducer);
 
  private:
   const Eigen::MatrixXf& PrepareActorInput(const Eigen::MatrixXf& obs, bool update);
   const Eigen::MatrixXf& PrepareCriticInput(const Eigen::MatrixXf& obs, bool update);
+  // actions = mean + std * noise_ and their log-prob, after the forward passes of Act.
+  void SampleActions(const Eigen::MatrixXf& noise);
 
   int actor_obs_dim_, critic_obs_dim_, action_dim_;
   ActorCriticConfig config_;
@@ -127,6 +135,7 @@ class ActorCritic {
   const Eigen::MatrixXf* values_ = &empty_;       // critic output of the last forward
   const Eigen::MatrixXf* eval_actions_ = nullptr;
   Eigen::VectorXf action_std_;  // (action_dim) exp(log_std) for sampling
+  Eigen::MatrixXf noise_;       // (action_dim x batch) Act's standard-normal draws
   Eigen::MatrixXf grad_mean_;   // (action_dim x batch) Backward scratch
   Eigen::MatrixXf empty_;
 };

@@ -9,38 +9,51 @@ ObservationNormalizer::ObservationNormalizer(int dim, double epsilon, double cli
     : mean_(Eigen::VectorXd::Zero(dim)),
       var_(Eigen::VectorXd::Ones(dim)),
       epsilon_(epsilon),
-      clip_(clip),
-      batch_mean_(dim),
-      batch_m2_(dim) {
+      clip_(clip) {
   RefreshFloatStats();
 }
 
-void ObservationNormalizer::Update(const Eigen::Ref<const Eigen::MatrixXf>& batch) {
+void ComputeMoments(const Eigen::Ref<const Eigen::MatrixXf>& batch, BatchMoments* out) {
   const Eigen::Index n_cols = batch.cols();
+  out->count = static_cast<double>(n_cols);
+  out->mean.setZero(batch.rows());
+  out->m2.setZero(batch.rows());
   if (n_cols == 0) return;
+  for (Eigen::Index j = 0; j < n_cols; ++j) out->mean += batch.col(j).cast<double>();
+  out->mean /= out->count;
+  for (Eigen::Index j = 0; j < n_cols; ++j) {
+    out->m2.array() += (batch.col(j).cast<double>() - out->mean).array().square();
+  }
+}
+
+void ObservationNormalizer::Update(const Eigen::Ref<const Eigen::MatrixXf>& batch) {
+  if (batch.cols() == 0 && !reducer_) return;
   if (batch.rows() != dim()) {
     throw std::invalid_argument("normalizer: batch has " + std::to_string(batch.rows()) +
                                 " rows, expected " + std::to_string(dim()));
   }
-  const double n = static_cast<double>(n_cols);
-  // Two passes over the batch in double (mean, then centered squares) for an exact batch variance.
-  batch_mean_.setZero();
-  for (Eigen::Index j = 0; j < n_cols; ++j) batch_mean_ += batch.col(j).cast<double>();
-  batch_mean_ /= n;
-  batch_m2_.setZero();
-  for (Eigen::Index j = 0; j < n_cols; ++j) {
-    batch_m2_.array() += (batch.col(j).cast<double>() - batch_mean_).array().square();
+  ComputeMoments(batch, &batch_);
+  if (reducer_) reducer_(&batch_);
+  Merge(batch_);
+}
+
+void ObservationNormalizer::Merge(const BatchMoments& batch) {
+  const double n = batch.count;
+  if (n == 0.0) return;
+  if (batch.mean.size() != dim() || batch.m2.size() != dim()) {
+    throw std::invalid_argument("normalizer: moments of dim " + std::to_string(batch.mean.size()) +
+                                ", expected " + std::to_string(dim()));
   }
   if (count_ == 0.0) {
-    mean_ = batch_mean_;
-    var_ = batch_m2_ / n;
+    mean_ = batch.mean;
+    var_ = batch.m2 / n;
   } else {
     // Chan et al.: M2 = M2_a + M2_b + delta^2 * n_a * n_b / n.
     const double total = count_ + n;
     for (Eigen::Index i = 0; i < mean_.size(); ++i) {
-      const double delta = batch_mean_[i] - mean_[i];
+      const double delta = batch.mean[i] - mean_[i];
       mean_[i] += delta * (n / total);
-      var_[i] = (var_[i] * count_ + batch_m2_[i] + delta * delta * (count_ * n / total)) / total;
+      var_[i] = (var_[i] * count_ + batch.m2[i] + delta * delta * (count_ * n / total)) / total;
     }
   }
   count_ += n;
@@ -71,8 +84,6 @@ void ObservationNormalizer::SetState(const Eigen::VectorXd& mean, const Eigen::V
   mean_ = mean;
   var_ = var;
   count_ = count;
-  batch_mean_.resize(mean.size());
-  batch_m2_.resize(mean.size());
   RefreshFloatStats();
 }
 

@@ -457,7 +457,8 @@ void SaveRunnerCheckpoint(const std::string& path, OnPolicyRunner& runner,
   info.config_text = config_text;
   info.code_version = code_version;
   info.contract = contract;
-  info.curriculum_levels = runner.env().CurriculumLevels();
+  info.curriculum_levels = runner.JobCurriculumLevels();  // collective
+  if (!runner.communicator().is_root()) return;
   SaveCheckpoint(path, runner.actor_critic(), &runner.ppo(), info);
 }
 
@@ -471,7 +472,7 @@ CheckpointInfo LoadRunnerCheckpoint(const std::string& path, OnPolicyRunner* run
     if (rng.fail()) Fail(path, "rng_state is not a std::mt19937_64 state");
   }
   try {
-    runner->env().SetCurriculumLevels(info.curriculum_levels);
+    runner->SetJobCurriculumLevels(info.curriculum_levels);
   } catch (const std::runtime_error& e) {
     Fail(path, std::string("env/curriculum_levels: ") + e.what());
   }

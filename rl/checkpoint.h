@@ -97,12 +97,14 @@ CheckpointInfo LoadCheckpoint(const std::string& path, ActorCritic* actor_critic
 // For eval/render: builds the actor-critic described by the file and loads its weights.
 std::unique_ptr<ActorCritic> LoadPolicy(const std::string& path, CheckpointInfo* info = nullptr);
 
-// Runner convenience: saves with the runner's iteration, env steps and rng state.
+// Runner convenience: saves with the runner's iteration, env steps, rng state and the job's
+// curriculum levels. Collective in a data-parallel job: every rank calls it, rank 0 writes.
 void SaveRunnerCheckpoint(const std::string& path, OnPolicyRunner& runner,
                           const std::string& config_text, const std::string& code_version,
                           const CheckpointContract& contract);
 // For --resume: restores networks, normalizers, optimizer (and lr), iteration, env steps and
-// the rng into a runner built with the same config. Returns the info.
+// the rng into a runner built with the same config; curriculum levels map onto the job's envs
+// (OnPolicyRunner::SetJobCurriculumLevels). Every rank of a job reads the file. Returns the info.
 CheckpointInfo LoadRunnerCheckpoint(const std::string& path, OnPolicyRunner* runner);
 
 }  // namespace hmloco::rl

@@ -35,13 +35,19 @@ void ComputeGae(const Eigen::MatrixXf& rewards, const Eigen::MatrixXf& values,
 void NormalizeAdvantages(Eigen::MatrixXf* advantages) {
   const Eigen::Index n = advantages->size();
   if (n == 0) return;
-  const double mean = advantages->cast<double>().mean();
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) sum += advantages->data()[i];
+  const double mean = sum / static_cast<double>(n);
   double sum_sq = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double d = advantages->data()[i] - mean;
     sum_sq += d * d;
   }
   const double std = n > 1 ? std::sqrt(sum_sq / static_cast<double>(n - 1)) : 0.0;
+  NormalizeAdvantages(advantages, mean, std);
+}
+
+void NormalizeAdvantages(Eigen::MatrixXf* advantages, double mean, double std) {
   const float m = static_cast<float>(mean);
   const float inv = static_cast<float>(1.0 / (std + 1e-8));
   advantages->array() = (advantages->array() - m) * inv;

@@ -22,5 +22,7 @@ void ComputeGae(const Eigen::MatrixXf& rewards, const Eigen::MatrixXf& values,
 // In place: (a - mean(a)) / (std(a) + 1e-8) over all entries, std with Bessel's correction
 // (as torch.std in rsl_rl). Accumulates in double.
 void NormalizeAdvantages(Eigen::MatrixXf* advantages);
+// (a - mean) / (std + 1e-8) with given moments (a data-parallel job's, over every rank).
+void NormalizeAdvantages(Eigen::MatrixXf* advantages, double mean, double std);
 
 }  // namespace hmloco::rl

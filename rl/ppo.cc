@@ -7,6 +7,8 @@
 #include "envs/env_config.h"
 #include "policy/gaussian.h"
 #include "policy/nn/grad_clip.h"
+#include "rl/distributed.h"
+#include "rl/gae.h"
 #include "rl/ppo_losses.h"
 
 namespace hmloco::rl {
@@ -69,7 +71,7 @@ void PpoConfig::Validate() const {
 }
 
 Ppo::Ppo(ActorCritic* actor_critic, const PpoConfig& config)
-    : actor_critic_(actor_critic), config_(config) {
+    : actor_critic_(actor_critic), config_(config), comm_(&SingleProcessCommunicator()) {
   config_.Validate();
   if (!actor_critic_) throw std::invalid_argument("Ppo: null actor-critic");
   params_ = actor_critic_->Parameters();
@@ -81,7 +83,11 @@ Ppo::Ppo(ActorCritic* actor_critic, const PpoConfig& config)
 void Ppo::ComputeReturns(const Eigen::MatrixXf& last_critic_obs, RolloutStorage* storage) {
   const Eigen::MatrixXf& last_values = actor_critic_->Value(last_critic_obs);
   storage->ComputeReturns(last_values, static_cast<float>(config_.gamma),
-                          static_cast<float>(config_.lam), config_.normalize_advantage);
+                          static_cast<float>(config_.lam), /*normalize_advantages=*/false);
+  if (!config_.normalize_advantage) return;
+  const MeanStd moments = ReduceMeanStd(*comm_, storage->advantages().data(),
+                                        storage->advantages().size());
+  storage->NormalizeAdvantages(moments.mean, moments.std);
 }
 
 PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
@@ -113,14 +119,19 @@ PpoStats Ppo::Update(const RolloutStorage& storage, std::mt19937_64& rng) {
       ++stats.num_minibatch_updates;
     }
   }
-  const double n = stats.num_minibatch_updates;
-  stats.surrogate_loss /= n;
-  stats.value_loss /= n;
-  stats.entropy /= n;
-  stats.kl /= n;
-  stats.clip_fraction /= n;
-  stats.grad_norm /= n;
-  stats.extension_loss /= n;
+  // Means over the steps and, for the rank-local losses, over the ranks (KL and gradient norm
+  // are already the job's).
+  const double n = stats.num_minibatch_updates * static_cast<double>(comm_->size());
+  double local[5] = {stats.surrogate_loss, stats.value_loss, stats.entropy, stats.clip_fraction,
+                     stats.extension_loss};
+  comm_->Sum(local, 5);
+  stats.surrogate_loss = local[0] / n;
+  stats.value_loss = local[1] / n;
+  stats.entropy = local[2] / n;
+  stats.clip_fraction = local[3] / n;
+  stats.extension_loss = local[4] / n;
+  stats.kl /= stats.num_minibatch_updates;
+  stats.grad_norm /= stats.num_minibatch_updates;
   stats.learning_rate = optimizer_->learning_rate();
   stats.action_std = ac.MeanActionStd();
   return stats;
@@ -158,6 +169,7 @@ MinibatchStats Ppo::UpdateMinibatch(const Minibatch& original, const Eigen::Matr
     kl_mean_ = ac.eval_action_mean().leftCols(original.size());
     stats.kl = GaussianKlMean(kl_old_mean_, old_log_std, kl_mean_, ac.log_std());
   }
+  stats.kl = comm_->Mean(stats.kl);  // the job's KL, so every rank adapts the lr alike
   if (config_.adaptive()) {
     optimizer_->set_learning_rate(
         AdaptLearningRate(optimizer_->learning_rate(), stats.kl, config_.AdaptiveLr()));
@@ -175,6 +187,7 @@ MinibatchStats Ppo::UpdateMinibatch(const Minibatch& original, const Eigen::Matr
   ac.ZeroGrad();
   ac.Backward(grad_log_prob_, grad_values_, -config_.entropy_coef);
   if (extension_) stats.extension_loss = extension_->AccumulateGradients(ac, original);
+  AverageGradients(*comm_, params_, &grad_scratch_);
   stats.grad_norm = nn::ClipGradNorm(params_, config_.max_grad_norm);
   // Stop before a non-finite step reaches the parameters (and every later checkpoint).
   RequireFiniteLosses(stats);

@@ -11,6 +11,7 @@
 #include "policy/actor_critic.h"
 #include "policy/nn/adam.h"
 #include "rl/adaptive_lr.h"
+#include "rl/communicator.h"
 #include "rl/ppo_extension.h"
 #include "rl/rollout_storage.h"
 
@@ -77,7 +78,7 @@ class Ppo {
   Ppo(ActorCritic* actor_critic, const PpoConfig& config);
 
   // GAE over the full storage, bootstrapped with V(last_critic_obs) (critic_obs_dim x num_envs,
-  // raw); normalizes advantages when configured.
+  // raw); normalizes advantages when configured (with the moments of every rank's rollout).
   void ComputeReturns(const Eigen::MatrixXf& last_critic_obs, RolloutStorage* storage);
   // num_learning_epochs x num_mini_batches steps over the storage's samples, shuffled with rng.
   PpoStats Update(const RolloutStorage& storage, std::mt19937_64& rng);
@@ -94,6 +95,11 @@ class Ppo {
   const PpoConfig& config() const { return config_; }
   // An add-on to every minibatch step (not owned; null = none). See rl/ppo_extension.h.
   void set_extension(PpoExtension* extension) { extension_ = extension; }
+  // The ranks of a data-parallel job (not owned; default: one process). Every rank must run the
+  // same number of minibatch steps of equal size: KL, gradients and the logged losses are
+  // averaged over the ranks, so all ranks take the same step (rl/distributed.h).
+  void set_communicator(Communicator* comm) { comm_ = comm; }
+  Communicator& communicator() { return *comm_; }
 
  private:
   ActorCritic* actor_critic_;
@@ -101,6 +107,8 @@ class Ppo {
   std::vector<nn::Param> params_;
   std::unique_ptr<nn::Adam> optimizer_;
   PpoExtension* extension_ = nullptr;
+  Communicator* comm_;
+  std::vector<float> grad_scratch_;  // (number of parameters) packed gradients for the reduction
   // Update scratch, reused across minibatches.
   std::vector<int> permutation_;  // (num_samples)
   Minibatch batch_;

@@ -100,7 +100,11 @@ void RolloutStorage::ComputeReturns(const Eigen::MatrixXf& last_values, float ga
   CheckShape("last_values", last_values.rows(), last_values.cols(), 1, num_envs_);
   ComputeGae(rewards_, values_, dones_, time_outs_, last_values.row(0).transpose(), gamma, lambda,
              &advantages_, &returns_);
-  if (normalize_advantages) NormalizeAdvantages(&advantages_);
+  if (normalize_advantages) rl::NormalizeAdvantages(&advantages_);
+}
+
+void RolloutStorage::NormalizeAdvantages(double mean, double std) {
+  rl::NormalizeAdvantages(&advantages_, mean, std);
 }
 
 void RolloutStorage::ShuffledIndices(std::mt19937_64& rng, std::vector<int>* perm) const {

@@ -52,6 +52,8 @@ class RolloutStorage {
   // GAE over the full rollout (see rl/gae.h), then optional advantage normalization.
   void ComputeReturns(const Eigen::MatrixXf& last_values,  // (1 x num_envs)
                       float gamma, float lambda, bool normalize_advantages);
+  // (a - mean) / (std + 1e-8) with moments measured elsewhere (over a data-parallel job).
+  void NormalizeAdvantages(double mean, double std);
 
   // A fresh permutation of all sample indices for one epoch; minibatch k is
   // perm[k * size, (k + 1) * size). `perm` is resized to num_samples().

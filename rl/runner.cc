@@ -5,6 +5,9 @@
 #include <string>
 
 #include "envs/env_config.h"
+#include "envs/terrain/uniform_rng.h"
+#include "policy/nn/random.h"
+#include "rl/distributed.h"
 
 namespace hmloco::rl {
 namespace {
@@ -16,8 +19,11 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 OnPolicyRunner::OnPolicyRunner(VecEnvInterface* env, const ActorCriticConfig& policy_config,
-                               const PpoConfig& ppo_config, uint64_t seed)
-    : env_(env), rng_(seed ^ 0x9E3779B97F4A7C15ULL), max_iterations_(ppo_config.max_iterations) {
+                               const PpoConfig& ppo_config, uint64_t seed, Communicator* comm)
+    : env_(env),
+      comm_(comm ? comm : &SingleProcessCommunicator()),
+      rng_(seed ^ 0x9E3779B97F4A7C15ULL),
+      max_iterations_(ppo_config.max_iterations) {
   if (!env_) throw std::invalid_argument("OnPolicyRunner: null env");
   ppo_config.Validate();
   if (static_cast<int64_t>(env_->num_envs()) * ppo_config.num_steps_per_env <
@@ -30,6 +36,15 @@ OnPolicyRunner::OnPolicyRunner(VecEnvInterface* env, const ActorCriticConfig& po
   actor_critic_ = std::make_unique<ActorCritic>(env_->policy_obs_dim(), env_->critic_obs_dim(),
                                                 env_->action_dim(), policy_config, seed);
   ppo_ = std::make_unique<Ppo>(actor_critic_.get(), ppo_config);
+  ppo_->set_communicator(comm_);
+  if (comm_->distributed()) actor_critic_->SetNormalizerReducer(MakeMomentsReducer(*comm_));
+  BroadcastParameters(*comm_, actor_critic_.get());
+  const int first = FirstEnvIndex(*comm_, env_->num_envs());
+  noise_rngs_.reserve(env_->num_envs());
+  for (int e = 0; e < env_->num_envs(); ++e) {
+    noise_rngs_.emplace_back(MixSeed(seed, kActionNoiseStream + static_cast<uint64_t>(first + e)));
+  }
+  noise_.resize(env_->action_dim(), env_->num_envs());
   storage_ = std::make_unique<RolloutStorage>(env_->num_envs(), ppo_config.num_steps_per_env,
                                               env_->policy_obs_dim(), env_->critic_obs_dim(),
                                               env_->action_dim());
@@ -45,7 +60,12 @@ double OnPolicyRunner::Collect() {
   ActorCritic& ac = *actor_critic_;
   storage_->Clear();
   while (!storage_->full()) {
-    ac.Act(env_->policy_obs(), env_->critic_obs(), rng_, /*update_normalizers=*/true);
+    for (int e = 0; e < env_->num_envs(); ++e) {
+      for (int i = 0; i < env_->action_dim(); ++i) {
+        noise_(i, e) = static_cast<float>(nn::StandardNormal(noise_rngs_[e]));
+      }
+    }
+    ac.ActWithNoise(env_->policy_obs(), env_->critic_obs(), noise_, /*update_normalizers=*/true);
     storage_->RecordPolicyStep(ac.actor_input(), ac.critic_input(), ac.actions(), ac.action_mean(),
                                ac.actions_log_prob(), ac.values());
     env_->Step(ac.actions());
@@ -57,10 +77,16 @@ double OnPolicyRunner::Collect() {
 
 void OnPolicyRunner::FillEpisodeStats(IterationLog* log) {
   EpisodeStats& stats = env_->episode_stats();
+  ReduceEpisodeStats(*comm_, &stats);
   log->episodes = stats.episodes;
-  log->terrain_level = env_->mean_terrain_level();
+  // Every rank holds as many envs, so the job's mean level is the mean of the ranks'. A level per
+  // terrain type is the mean of the ranks' means: exact when each rank holds as many envs of
+  // each type (num_envs a multiple of the type count), else within one env's weight.
+  log->terrain_level = comm_->Mean(env_->mean_terrain_level());
   log->gauge_names = env_->gauge_names();
   env_->ReadGauges(&log->gauge_values);
+  comm_->Sum(log->gauge_values.data(), static_cast<int>(log->gauge_values.size()));
+  for (double& v : log->gauge_values) v /= comm_->size();
   if (stats.episodes > 0) {
     const double n = stats.episodes;
     log->mean_reward = stats.return_sum / n;
@@ -82,6 +108,18 @@ void OnPolicyRunner::FillEpisodeStats(IterationLog* log) {
   stats.Clear();
 }
 
+std::vector<int> OnPolicyRunner::JobCurriculumLevels() {
+  return comm_->AllGatherInts(env_->CurriculumLevels());
+}
+
+void OnPolicyRunner::SetJobCurriculumLevels(const std::vector<int>& levels) {
+  if (levels.empty()) return env_->SetCurriculumLevels(levels);
+  const int first = FirstEnvIndex(*comm_, env_->num_envs());
+  std::vector<int> mine(env_->num_envs());
+  for (int e = 0; e < env_->num_envs(); ++e) mine[e] = levels[(first + e) % levels.size()];
+  env_->SetCurriculumLevels(mine);
+}
+
 IterationLog OnPolicyRunner::RunIteration() {
   IterationLog log;
   log.collection_s = Collect();
@@ -92,7 +130,7 @@ IterationLog OnPolicyRunner::RunIteration() {
   ++iteration_;
   log.iteration = iteration_;
   log.max_iterations = max_iterations_;
-  log.iteration_env_steps = static_cast<int64_t>(storage_->num_samples());
+  log.iteration_env_steps = static_cast<int64_t>(storage_->num_samples()) * comm_->size();
   total_env_steps_ += log.iteration_env_steps;
   log.total_env_steps = total_env_steps_;
   log.steps_per_s = log.iteration_env_steps / (log.collection_s + log.update_s);
@@ -104,12 +142,14 @@ IterationLog OnPolicyRunner::RunIteration() {
 void OnPolicyRunner::Learn(const IterationCallback& on_iteration) {
   const auto start = std::chrono::steady_clock::now();
   int iterations_this_call = 0;
-  while (iteration_ < max_iterations_ && !stop_requested()) {
+  // A stop on any rank stops every rank after the same iteration.
+  while (iteration_ < max_iterations_ && comm_->AllTrue(!stop_requested())) {
     IterationLog log = RunIteration();
     ++iterations_this_call;
     log.elapsed_s = SecondsSince(start);
     log.eta_s = log.elapsed_s / iterations_this_call * (max_iterations_ - iteration_);
-    if (on_iteration && !on_iteration(log)) break;
+    const bool go_on = !on_iteration || on_iteration(log);
+    if (!comm_->AllTrue(go_on)) break;
   }
 }
 

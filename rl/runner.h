@@ -13,6 +13,7 @@
 
 #include "envs/vec_env_interface.h"
 #include "policy/actor_critic.h"
+#include "rl/communicator.h"
 #include "rl/ppo.h"
 #include "rl/rollout_storage.h"
 
@@ -48,13 +49,17 @@ class OnPolicyRunner {
   // Returns false to stop after this iteration.
   using IterationCallback = std::function<bool(const IterationLog&)>;
 
-  // The env must outlive the runner. `seed` seeds the network init and the runner's rng
-  // (action noise and minibatch shuffles).
+  // The env must outlive the runner. `seed` seeds the network init, the runner's rng (minibatch
+  // shuffles) and one action-noise stream per env, keyed by the env's index in the job. In a
+  // data-parallel job (`comm` of several ranks, not owned; null = one process) this rank's envs
+  // are the job's envs [FirstEnvIndex(comm, num_envs), + num_envs), rank 0's parameters are
+  // broadcast, and episode statistics, steps and levels are reported for the whole job.
   OnPolicyRunner(VecEnvInterface* env, const ActorCriticConfig& policy_config,
-                 const PpoConfig& ppo_config, uint64_t seed);
+                 const PpoConfig& ppo_config, uint64_t seed, Communicator* comm = nullptr);
 
   // Runs iterations until iteration() reaches max_iterations(), the callback returns false or
-  // RequestStop() was called. Resets the env on the first call.
+  // RequestStop() was called (on any rank: the ranks decide together). Resets the env on the
+  // first call.
   void Learn(const IterationCallback& on_iteration = {});
   // One iteration: collection then update. Resets the env first if it never was.
   IterationLog RunIteration();
@@ -76,6 +81,13 @@ class OnPolicyRunner {
   Ppo& ppo() { return *ppo_; }
   RolloutStorage& storage() { return *storage_; }
   std::mt19937_64& rng() { return rng_; }
+  Communicator& communicator() { return *comm_; }
+  // Every rank's curriculum levels in job env order (collective: every rank calls it).
+  std::vector<int> JobCurriculumLevels();
+  // Sets this rank's levels from a job's (e.g. a checkpoint's): job env g takes
+  // levels[g mod levels.size()], so a job resumed on another number of ranks keeps the
+  // distribution of levels; exact when the env count is the same.
+  void SetJobCurriculumLevels(const std::vector<int>& levels);
 
  private:
   // Returns collection seconds.
@@ -86,7 +98,10 @@ class OnPolicyRunner {
   std::unique_ptr<ActorCritic> actor_critic_;
   std::unique_ptr<Ppo> ppo_;
   std::unique_ptr<RolloutStorage> storage_;
+  Communicator* comm_;
   std::mt19937_64 rng_;
+  std::vector<std::mt19937_64> noise_rngs_;  // (num_envs) action noise, one stream per job env
+  Eigen::MatrixXf noise_;                    // (action_dim x num_envs) this step's draws
   int iteration_ = 0;
   int max_iterations_ = 0;
   int64_t total_env_steps_ = 0;

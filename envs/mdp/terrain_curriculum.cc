@@ -6,7 +6,7 @@
 namespace hmloco {
 
 TerrainCurriculum::TerrainCurriculum(const TerrainMap& terrain, const TerrainConfig& config,
-                                     int num_envs)
+                                     int num_envs, int first_env)
     : terrain_(terrain),
       enabled_(config.curriculum && !terrain.is_plane()),
       max_init_level_(std::clamp(config.max_init_level, 0, terrain.num_levels() - 1)),
@@ -22,7 +22,7 @@ TerrainCurriculum::TerrainCurriculum(const TerrainMap& terrain, const TerrainCon
   // Env i goes to the column furthest below its quota share * (i + 1) / total (the lowest
   // column on ties), which interleaves the types; equal shares give column i % num_types.
   std::vector<int> count(num_types, 0);
-  for (int i = 0; i < num_envs; ++i) {
+  for (int i = 0; i < first_env + num_envs; ++i) {
     int best = 0;
     double best_deficit = -1e300;
     for (int c = 0; c < num_types; ++c) {
@@ -32,7 +32,7 @@ TerrainCurriculum::TerrainCurriculum(const TerrainMap& terrain, const TerrainCon
         best_deficit = deficit;
       }
     }
-    columns_[i] = best;
+    if (i >= first_env) columns_[i - first_env] = best;
     ++count[best];
   }
 }

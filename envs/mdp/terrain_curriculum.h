@@ -13,7 +13,9 @@ namespace hmloco {
 
 class TerrainCurriculum {
  public:
-  TerrainCurriculum(const TerrainMap& terrain, const TerrainConfig& config, int num_envs);
+  // The envs are envs [first_env, + num_envs) of a job: columns follow the job index.
+  TerrainCurriculum(const TerrainMap& terrain, const TerrainConfig& config, int num_envs,
+                    int first_env = 0);
 
   int level(int env) const { return levels_[env]; }
   int column(int env) const { return columns_[env]; }
