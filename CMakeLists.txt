@@ -26,6 +26,17 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(PNG REQUIRED)
+# Data-parallel training (mpirun -np K hmloco train) when an MPI is installed; without one the
+# build and every command work as before (rl/communicator.h).
+option(HMLOCO_WITH_MPI "Build data-parallel training on MPI when an MPI is found" ON)
+if(HMLOCO_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(MPI_C_FOUND)
+  message(STATUS "hmloco: MPI found (${MPI_C_LIBRARIES}): data-parallel training on")
+else()
+  message(STATUS "hmloco: no MPI: data-parallel training off")
+endif()
 
 # One HDF5 target so every module links it the same way.
 add_library(hmloco_hdf5 INTERFACE)

@@ -11,6 +11,9 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cc.in ${CMAKE_CURRENT_BINARY_
 add_library(hmloco_app STATIC ${APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 target_link_libraries(hmloco_app PUBLIC hmloco_rl hmloco_perception hmloco_envs hmloco_policy
   yaml-cpp spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
+if(TARGET hmloco_rl_mpi)
+  target_link_libraries(hmloco_app PUBLIC hmloco_rl_mpi)
+endif()
 add_executable(hmloco main.cc)
 target_link_libraries(hmloco PRIVATE hmloco_app)
 set_target_properties(hmloco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

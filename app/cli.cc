@@ -7,8 +7,11 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/commands/command.h"
+#include "app/job.h"
 #include "app/run_directory.h"
 #include "app/version.h"
 #include "envs/env_config.h"
@@ -26,10 +29,37 @@ void EnsurePassiveOpenMpWait(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy
 }
 
+// Only `train` (and the worker of `bench mpi`) run as one rank of several; any other command
+// would run the same work K times and race on its outputs.
+bool RunsDataParallel(int argc, char** argv) {
+  std::vector<std::string> commands;  // the leading words that are not options
+  for (int i = 1; i < argc && commands.size() < 2; ++i) {
+    if (argv[i][0] == '-') break;
+    commands.emplace_back(argv[i]);
+  }
+  return (!commands.empty() && commands[0] == "train") ||
+         (commands.size() == 2 && commands[0] == "bench" && commands[1] == "mpi-worker");
+}
+
+int RunCommands(int argc, char** argv);
+
 }  // namespace
 
 int RunCli(int argc, char** argv) {
   EnsurePassiveOpenMpWait(argv);
+  JobScope job(&argc, &argv);
+  if (Job().distributed() && !RunsDataParallel(argc, argv)) {
+    spdlog::error("started as {} ({}): only `hmloco train` runs data-parallel; run this command "
+                  "without mpirun/srun", Job().Describe(), argc > 1 ? argv[1] : "no command");
+    return EndJobAfterError(2);
+  }
+  const int code = RunCommands(argc, argv);
+  return code == 0 ? 0 : EndJobAfterError(code);
+}
+
+namespace {
+
+int RunCommands(int argc, char** argv) {
   SetCommandLine(argc, argv);
   // The networks' GEMMs run on one thread: Eigen's OpenMP-threaded GEMM contends with the env's
   // OpenMP workers on a shared host (a PPO update measured 15x slower with 2 Eigen threads).
@@ -75,5 +105,7 @@ int RunCli(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
 
 }  // namespace hmloco::app

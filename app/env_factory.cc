@@ -25,17 +25,18 @@ void SayWhenTheHeightmapIsDropped(const EnvConfig& env) {
 
 }  // namespace
 
-std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config) {
-  return MakeVecEnv(config, config.env);
+std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config, int first_env_index) {
+  return MakeVecEnv(config, config.env, first_env_index);
 }
 
-std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config, const EnvConfig& env_config) {
+std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config, const EnvConfig& env_config,
+                                   int first_env_index) {
   try {
     // perception's sources read sections outside `env:` (sensors, the frame rate), so they are
     // registered with this config's values before every env is built.
     eds::RegisterEdsHeightmapSource({config.sensors, config.dataset.frame_rate});
     SayWhenTheHeightmapIsDropped(env_config);
-    return std::make_unique<VecEnv>(env_config);
+    return std::make_unique<VecEnv>(env_config, first_env_index);
   } catch (const ConfigError& e) {
     RethrowWithFile(config.doc, e);
   }

@@ -9,7 +9,9 @@
 
 namespace hmloco::app {
 
-std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config);
-std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config, const EnvConfig& env_config);
+// first_env_index: see VecEnv (a data-parallel rank's place in the job).
+std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config, int first_env_index = 0);
+std::unique_ptr<VecEnv> MakeVecEnv(const AppConfig& config, const EnvConfig& env_config,
+                                   int first_env_index = 0);
 
 }  // namespace hmloco::app

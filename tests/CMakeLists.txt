@@ -24,9 +24,14 @@ hmloco_add_tests(perception hmloco_perception)
 hmloco_add_tests(app hmloco_app)
 
 # The env-info, sweep, kill and full-disk tests also run the real binary.
-foreach(test app_env_info_test app_sweep_test app_kill_test app_full_disk_test)
+foreach(test app_env_info_test app_sweep_test app_kill_test app_full_disk_test app_mpi_train_test)
   if(TARGET ${test})
     target_compile_definitions(${test} PRIVATE HMLOCO_BINARY="$<TARGET_FILE:hmloco>")
     add_dependencies(${test} hmloco)
   endif()
 endforeach()
+
+# The MPI test launches the binary with the mpirun CMake found.
+if(TARGET app_mpi_train_test AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(app_mpi_train_test PRIVATE HMLOCO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -4,20 +4,27 @@
 // learning rate, optimizer state and budget. --init-from FILE starts a new run from another
 // policy's weights, mapped through the two observation contracts (rl/warm_start.h), with a fresh
 // optimizer and counters. Ctrl-C saves a checkpoint and exits cleanly.
+//
+// Under mpirun / srun (app/job.h) it is one rank of a data-parallel job: the config describes
+// the job, env.num_envs is split evenly over the ranks, and rank 0 alone writes the run
+// directory (rl/communicator.h says what the ranks share).
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "app/atomic_file.h"
 #include "app/commands/command.h"
 #include "app/env_factory.h"
 #include "app/format.h"
 #include "app/interrupt.h"
+#include "app/job.h"
 #include "app/metrics_log.h"
 #include "app/policy_contract.h"
 #include "app/run_directory.h"
 #include "app/version.h"
 #include "rl/checkpoint.h"
+#include "rl/distributed.h"
 #include "rl/runner.h"
 #include "rl/symmetry.h"
 #include "rl/warm_start.h"
@@ -88,10 +95,18 @@ void RunTrain(const TrainOptions& o) {
     RequireResumableOverrides(o.config.overrides, resume.dir);
     return LoadAppConfig(resolved, o.config.overrides);
   }();
+  // Every rank of a job must train the same thing: compared before the first collective that
+  // depends on the networks' shapes.
+  rl::Communicator& comm = Job();
+  rl::RequireSameOnEveryRank(
+      comm, rl::Fingerprint(config.doc.Dump() + "\n" + CodeVersion() + "\n" + o.resume + "\n" +
+                            o.init_from),
+      "configuration (resolved config, code version, --resume, --init-from)");
   // Everything that can fail on the inputs (env, networks, the warm start, the checkpoint to
   // resume) runs before anything in the run directory is written, so a bad input touches no file.
-  auto env = MakeVecEnv(config);
-  rl::OnPolicyRunner runner(env.get(), config.policy, config.ppo, config.runner.seed);
+  const EnvConfig rank_env = RankEnvConfig(config.env, comm);
+  auto env = MakeVecEnv(config, rank_env, rl::FirstEnvIndex(comm, rank_env.num_envs));
+  rl::OnPolicyRunner runner(env.get(), config.policy, config.ppo, config.runner.seed, &comm);
   rl::CheckpointContract contract = MakePolicyContract(*env);
   std::unique_ptr<rl::SymmetryExtension> symmetry;
   if (config.symmetry.enabled()) {
@@ -115,10 +130,15 @@ void RunTrain(const TrainOptions& o) {
     if (!o.init_zero.empty()) contract.SetStrings("init_zero", o.init_zero);
   }
   // The directory's lock first: a second process on it fails here, before reading or writing.
-  const RunDirectory run =
-      RunDirectory::Open(config.runner.name, !o.resume.empty() ? resume.dir : o.run_dir);
-  const std::string latest = run.File("checkpoint.h5");
-  if (o.resume.empty() && run.HoldsRun()) {
+  // Rank 0 owns the run directory; the other ranks read the checkpoint to resume from it.
+  std::optional<RunDirectory> run_dir;
+  if (comm.is_root()) {
+    run_dir.emplace(
+        RunDirectory::Open(config.runner.name, !o.resume.empty() ? resume.dir : o.run_dir));
+  }
+  const std::string latest = run_dir ? run_dir->File("checkpoint.h5") : resume.checkpoint;
+  if (comm.is_root() && o.resume.empty() && run_dir->HoldsRun()) {
+    const RunDirectory& run = *run_dir;
     if (!o.overwrite) {
       throw std::runtime_error(run.path() + ": the directory holds a run (checkpoint.h5, "
                                "metrics.csv); continue it with --resume " + run.path() +
@@ -126,6 +146,8 @@ void RunTrain(const TrainOptions& o) {
     }
     run.RemoveRunFiles();
   }
+  // Rank 0 checked the run directory before any rank reads from it.
+  comm.Barrier();
   if (!o.resume.empty()) {
     if (!fs::exists(resume.checkpoint)) {
       throw std::runtime_error(resume.checkpoint + ": no checkpoint to resume from");
@@ -140,9 +162,9 @@ void RunTrain(const TrainOptions& o) {
     // Resuming from an older snapshot: the newer latest checkpoint is kept as its own snapshot
     // before the next save replaces it.
     std::error_code no_latest;
-    if (fs::exists(latest) && !fs::equivalent(resume.checkpoint, latest, no_latest)) {
+    if (run_dir && fs::exists(latest) && !fs::equivalent(resume.checkpoint, latest, no_latest)) {
       const int newer = rl::ReadCheckpointInfo(latest).iteration;
-      const std::string keep = run.File("model_" + std::to_string(newer) + ".h5");
+      const std::string keep = run_dir->File("model_" + std::to_string(newer) + ".h5");
       if (newer > runner.iteration() && !fs::exists(keep)) CopyFileAtomically(latest, keep);
     }
     // A run started with --init-from keeps saying so.
@@ -154,9 +176,13 @@ void RunTrain(const TrainOptions& o) {
     }
     runner.set_max_iterations(config.ppo.max_iterations);
   }
-  run.WriteConfig(config.doc);
-  run.InstallLogger();
-  run.RecordInvocation();
+  // Rank 0's weights (initialised, warm-started or resumed) on every rank.
+  rl::BroadcastParameters(comm, &runner.actor_critic());
+  if (run_dir) {
+    run_dir->WriteConfig(config.doc);
+    run_dir->InstallLogger();
+    run_dir->RecordInvocation();
+  }
   const std::string config_text = config.doc.Dump();
   if (!warm_start_summary.empty()) {
     spdlog::info("initialised from {}:\n{}", o.init_from, warm_start_summary);
@@ -167,11 +193,19 @@ void RunTrain(const TrainOptions& o) {
   }
   spdlog::info("training: {} envs x {} steps per iteration, {} iterations, policy obs {}, "
                "critic obs {}, actions {}",
-               env->num_envs(), config.ppo.num_steps_per_env, runner.max_iterations(),
+               config.env.num_envs, config.ppo.num_steps_per_env, runner.max_iterations(),
                env->policy_obs_dim(), env->critic_obs_dim(), env->action_dim());
+  if (comm.distributed()) {
+    spdlog::info("data-parallel: {}, {} envs per rank, {} threads per rank", comm.Describe(),
+                 env->num_envs(), env->threads());
+  }
 
-  MetricsLog metrics(run.File("metrics.csv"), env->episode_stats().names, env->gauge_names(),
-                     runner.iteration());
+  std::optional<MetricsLog> metrics;
+  if (run_dir) {
+    metrics.emplace(run_dir->File("metrics.csv"), env->episode_stats().names, env->gauge_names(),
+                    runner.iteration());
+  }
+  // Collective (every rank gathers its curriculum levels); rank 0 writes.
   auto save = [&](const char* why) {
     rl::SaveRunnerCheckpoint(latest, runner, config_text, CodeVersion(), contract);
     spdlog::info("checkpoint ({}): {} at iteration {}", why, latest, runner.iteration());
@@ -187,7 +221,7 @@ void RunTrain(const TrainOptions& o) {
   // Ctrl-C ends the run after the current iteration and saves the checkpoint.
   InterruptScope interrupt;
   runner.Learn([&](const rl::IterationLog& log) {
-    metrics.Write(log);
+    if (metrics) metrics->Write(log);
     const double lin_err =
         error_index >= 0 && !log.episode_means.empty() ? log.episode_means[error_index] : 0.0;
     spdlog::info("it {}/{} | steps {} | {}/s | reward {:.2f} | ep {:.1f} s | fall {:.0f}% | "
@@ -198,7 +232,10 @@ void RunTrain(const TrainOptions& o) {
                  FormatDuration(log.eta_s));
     if (log.iteration % config.runner.save_interval == 0) {
       save("interval");
-      CopyFileAtomically(latest, run.File("model_" + std::to_string(log.iteration) + ".h5"));
+      if (run_dir) {
+        CopyFileAtomically(latest,
+                           run_dir->File("model_" + std::to_string(log.iteration) + ".h5"));
+      }
     }
     if (config.runner.max_wall_clock_s > 0 && log.elapsed_s >= config.runner.max_wall_clock_s) {
       spdlog::info("runner.max_wall_clock_s = {} s reached", config.runner.max_wall_clock_s);
@@ -207,7 +244,10 @@ void RunTrain(const TrainOptions& o) {
     return !interrupt.requested();
   });
   save(interrupt.requested() ? "interrupted" : "final");
-  spdlog::info("run directory: {} (metrics.csv, log.txt, config.yaml, checkpoint.h5)", run.path());
+  if (run_dir) {
+    spdlog::info("run directory: {} (metrics.csv, log.txt, config.yaml, checkpoint.h5)",
+                 run_dir->path());
+  }
 }
 
 }  // namespace
