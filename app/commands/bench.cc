@@ -13,6 +13,7 @@ void AddBenchCommand(CLI::App& app) {
   AddBenchSensorsCommand(*bench);
   AddBenchPpoCommand(*bench);
   AddBenchIterationCommand(*bench);
+  AddBenchMpiCommand(*bench);
 }
 
 }  // namespace hmloco::app

@@ -42,6 +42,7 @@ void AddBenchEnvCommand(CLI::App& bench);
 void AddBenchEdsCommand(CLI::App& bench);
 void AddBenchSensorsCommand(CLI::App& bench);
 void AddBenchIterationCommand(CLI::App& bench);
+void AddBenchMpiCommand(CLI::App& bench);  // and its internal `mpi-worker`
 
 // The default config of `dataset` and `bench sensors`: configs/perception/dataset.yaml.
 std::string DefaultDatasetConfigPath();
