@@ -11,7 +11,8 @@ std::atomic<bool> g_scope_active{false};
 
 extern "C" void OnInterrupt(int) {
   g_interrupted.store(true);     // async-signal-safe: a lock-free atomic store
-  std::signal(SIGINT, SIG_DFL);  // the second Ctrl-C ends the process
+  std::signal(SIGINT, SIG_DFL);  // the second signal ends the process
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace
@@ -19,11 +20,13 @@ extern "C" void OnInterrupt(int) {
 InterruptScope::InterruptScope() {
   if (g_scope_active.exchange(true)) throw std::logic_error("InterruptScope: one at a time");
   g_interrupted.store(false);
-  previous_ = std::signal(SIGINT, OnInterrupt);
+  previous_int_ = std::signal(SIGINT, OnInterrupt);
+  previous_term_ = std::signal(SIGTERM, OnInterrupt);
 }
 
 InterruptScope::~InterruptScope() {
-  std::signal(SIGINT, previous_);
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
   g_scope_active.store(false);
 }
 

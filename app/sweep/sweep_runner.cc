@@ -36,6 +36,7 @@ std::string Binary(const SweepOptions& o) {
 }
 
 int ThreadsPerRun(const SweepOptions& o) {
+  if (o.threads > 0) return o.threads;
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   return std::max(1, cores / std::max(1, o.jobs));
 }
@@ -215,6 +216,53 @@ std::string DescribeRun(const SweepSpec& spec, const SweepRun& run, const SweepO
     text += CommandLine(Binary(o), EvalArgs(spec, run, entry, o)) + "\n";
   }
   return text;
+}
+
+int RunSweepRun(const SweepSpec& spec, int index, const SweepOptions& o) {
+  if (index < 0 || index >= static_cast<int>(spec.runs.size())) {
+    throw std::runtime_error("--run " + std::to_string(index) + ": " + spec.file + " has " +
+                             std::to_string(spec.runs.size()) + " runs (0 to " +
+                             std::to_string(spec.runs.size() - 1) + ")");
+  }
+  const SweepRun& run = spec.runs[index];
+  fs::create_directories(o.out);
+  if (Finished(fs::path(o.out) / run.name)) {
+    spdlog::info("sweep: {} finished before, skipped", run.name);
+    return 0;
+  }
+  RunOne(spec, run, o);
+  return Finished(fs::path(o.out) / run.name) ? 0 : 1;
+}
+
+std::string SlurmArrayScript(const SweepSpec& spec, const SweepOptions& o,
+                             const SlurmOptions& slurm) {
+  const std::string binary = Binary(o);
+  const std::string cwd = fs::current_path().string();
+  const std::string name = "hmloco-sweep-" + fs::path(spec.file).stem().string();
+  const std::string summary = CommandLine(binary, {"sweep", "--config", slurm.sweep_file,
+                                                   "--out", o.out, "--summary-only"});
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+    << "# " << spec.runs.size() << " runs of " << spec.file << " as a Slurm job array, one run per "
+    << "task (written by `hmloco sweep --slurm`).\n"
+    << "# Submit the array, then the summary once every task has ended:\n"
+    << "#   jid=$(sbatch --parsable " << slurm.script << ")\n"
+    << "#   sbatch --dependency=afterany:$jid --wrap \"" << summary << "\"\n"
+    << "# A task whose run finished before exits at once, so resubmitting reruns only the rest.\n"
+    << "#SBATCH --job-name=" << name << "\n"
+    << "#SBATCH --array=0-" << spec.runs.size() - 1 << "\n"
+    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --cpus-per-task=" << slurm.cpus_per_task << "\n"
+    << "#SBATCH --time=" << slurm.time << "\n"
+    << "#SBATCH --output=" << (fs::path(o.out) / "slurm-%A_%a.out").string() << "\n";
+  if (!slurm.partition.empty()) s << "#SBATCH --partition=" << slurm.partition << "\n";
+  s << "set -euo pipefail\n"
+    << "cd " << CommandLine(cwd, {}) << "\n"
+    << "export OMP_WAIT_POLICY=passive\n"
+    << "mkdir -p " << CommandLine(o.out, {}) << "\n"
+    << "exec " << CommandLine(binary, {"sweep", "--config", slurm.sweep_file, "--out", o.out})
+    << " --threads \"$SLURM_CPUS_PER_TASK\" --run \"$SLURM_ARRAY_TASK_ID\"\n";
+  return s.str();
 }
 
 int RunSweep(const SweepSpec& spec, const SweepOptions& o) {

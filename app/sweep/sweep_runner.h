@@ -18,10 +18,27 @@ struct SweepOptions {
   std::string out;     // the sweep directory
   int jobs = 1;        // runs at a time; each training gets env.threads = cores / jobs
   std::string binary;  // the hmloco executable the children run (default: this process's)
+  int threads = 0;     // env.threads of each run (0: cores / jobs)
 };
 
 // Returns the number of failed runs.
 int RunSweep(const SweepSpec& spec, const SweepOptions& options);
+// Runs spec.runs[index] alone (a Slurm array task), unless it finished before; no summary.
+// Returns 0 when it finished.
+int RunSweepRun(const SweepSpec& spec, int index, const SweepOptions& options);
+
+// Where a Slurm job array runs the sweep: one array task per run.
+struct SlurmOptions {
+  std::string script;          // the sbatch file to write
+  int cpus_per_task = 4;       // each run's env.threads
+  std::string time = "04:00:00";
+  std::string partition;       // empty: the cluster's default
+  std::string sweep_file;      // as given on the command line
+};
+// The sbatch script of a job array over the sweep's runs (`hmloco sweep --run $SLURM_ARRAY_TASK_ID`
+// per task) with, in its header, the commands that submit it and the summary job after it.
+std::string SlurmArrayScript(const SweepSpec& spec, const SweepOptions& options,
+                             const SlurmOptions& slurm);
 
 // The command lines of a run (for --dry-run), one per line.
 std::string DescribeRun(const SweepSpec& spec, const SweepRun& run, const SweepOptions& options);

@@ -1,5 +1,5 @@
-// InterruptScope: the first SIGINT only sets the flag (the process goes on), and the handler
-// that was installed before the scope is back after it.
+// InterruptScope: the first SIGINT or SIGTERM only sets the flag (the process goes on), and the
+// handlers that were installed before the scope are back after it.
 #include "app/interrupt.h"
 
 #include <gtest/gtest.h>
@@ -31,6 +31,20 @@ TEST(InterruptScope, FirstSigintSetsTheFlagAndThePreviousHandlerReturns) {
     EXPECT_THROW(InterruptScope nested, std::logic_error);
   }
   std::signal(SIGINT, original);
+}
+
+TEST(InterruptScope, SigtermIsAnInterruptTooAsSlurmAndMpirunSendIt) {
+  g_outer_calls = 0;
+  auto original = std::signal(SIGTERM, OuterHandler);
+  {
+    InterruptScope scope;
+    std::raise(SIGTERM);  // would end the test process without the scope's handler
+    EXPECT_TRUE(scope.requested());
+    EXPECT_EQ(g_outer_calls, 0);
+  }
+  std::raise(SIGTERM);
+  EXPECT_EQ(g_outer_calls, 1);
+  std::signal(SIGTERM, original);
 }
 
 }  // namespace

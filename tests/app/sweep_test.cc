@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -134,6 +135,59 @@ TEST_F(SweepTest, FailedRunIsRecordedFinishedRunIsSkippedOnResume) {
   EXPECT_EQ(RunHmloco({"sweep", "--config", file, "--out", (dir_ / "dry").string(), "--dry-run"}),
             0);
   EXPECT_FALSE(fs::exists(dir_ / "dry"));
+}
+
+TEST_F(SweepTest, SlurmArrayScriptRunsOneRunPerTaskAndTheSummaryAfter) {
+  const std::string file = Write("tiny.yaml",
+                                 "set:\n"
+                                 "  env.num_envs: 4\n"
+                                 "  env.threads: 1\n"
+                                 "  terrain.num_levels: 2\n"
+                                 "  terrain.types: [flat, rough]\n"
+                                 "  ppo.num_steps_per_env: 8\n"
+                                 "  ppo.num_mini_batches: 1\n"
+                                 "budget: {iterations: 1}\n"
+                                 "grid:\n"
+                                 "  heightmap.source: [ground_truth, no_such_source]\n"
+                                 "eval:\n"
+                                 "  episodes: 1\n"
+                                 "  suite: {short: {env.episode_length_s: 0.5}}\n");
+  const fs::path out = dir_ / "out", script = dir_ / "sweep.sbatch";
+  ASSERT_EQ(RunHmloco({"sweep", "--config", file, "--out", out.string(), "--binary", HMLOCO_BINARY,
+                       "--slurm", script.string(), "--slurm-cpus", "6", "--slurm-partition",
+                       "cpu"}),
+            0);
+  std::ifstream in(script);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string& line :
+       {std::string("#SBATCH --array=0-1\n"), std::string("#SBATCH --cpus-per-task=6\n"),
+        std::string("#SBATCH --partition=cpu\n"),
+        std::string("--threads \"$SLURM_CPUS_PER_TASK\" --run \"$SLURM_ARRAY_TASK_ID\"\n"),
+        std::string("--summary-only"), std::string("sbatch --dependency=afterany:$jid")}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
+  }
+  EXPECT_EQ(std::system(("bash -n " + script.string()).c_str()), 0) << text;
+  EXPECT_FALSE(fs::exists(out / "heightmap.source=ground_truth-seed1"));  // nothing ran
+
+  // An array task: run 0 alone, then the summary of what finished.
+  const std::vector<std::string> base = {"sweep", "--config", file, "--out", out.string(),
+                                         "--binary", HMLOCO_BINARY, "--threads", "1"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  EXPECT_EQ(RunHmloco(with({"--run", "0"})), 0);
+  EXPECT_TRUE(fs::exists(out / "heightmap.source=ground_truth-seed1" / "result.json"));
+  EXPECT_FALSE(fs::exists(out / "heightmap.source=no_such_source-seed1"));
+  EXPECT_FALSE(fs::exists(out / "summary.csv"));
+  EXPECT_EQ(RunHmloco(with({"--run", "1"})), 1);  // the failing variant
+  EXPECT_EQ(RunHmloco(with({"--run", "2"})), 1);  // out of range: an error, not a run
+  EXPECT_EQ(RunHmloco(with({"--summary-only"})), 0);
+  std::ifstream csv(out / "summary.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 3);
 }
 
 }  // namespace
