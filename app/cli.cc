@@ -29,15 +29,15 @@ void EnsurePassiveOpenMpWait(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy
 }
 
-// Only `train` (and the worker of `bench mpi`) run as one rank of several; any other command
-// would run the same work K times and race on its outputs.
+// Only `train`, `train-eds` (and the worker of `bench mpi`) run as one rank of several; any
+// other command would run the same work K times and race on its outputs.
 bool RunsDataParallel(int argc, char** argv) {
   std::vector<std::string> commands;  // the leading words that are not options
   for (int i = 1; i < argc && commands.size() < 2; ++i) {
     if (argv[i][0] == '-') break;
     commands.emplace_back(argv[i]);
   }
-  return (!commands.empty() && commands[0] == "train") ||
+  return (!commands.empty() && (commands[0] == "train" || commands[0] == "train-eds")) ||
          (commands.size() == 2 && commands[0] == "bench" && commands[1] == "mpi-worker");
 }
 
@@ -49,7 +49,7 @@ int RunCli(int argc, char** argv) {
   EnsurePassiveOpenMpWait(argv);
   JobScope job(&argc, &argv);
   if (Job().distributed() && !RunsDataParallel(argc, argv)) {
-    spdlog::error("started as {} ({}): only `hmloco train` runs data-parallel; run this command "
+    spdlog::error("started as {} ({}): only `hmloco train` and `train-eds` run data-parallel; run this command "
                   "without mpirun/srun", Job().Describe(), argc > 1 ? argv[1] : "no command");
     return EndJobAfterError(2);
   }

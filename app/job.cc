@@ -40,14 +40,14 @@ JobScope::~JobScope() {
 #endif
 }
 
-rl::Communicator& Job() {
+Communicator& Job() {
 #ifdef HMLOCO_WITH_MPI
   if (g_mpi) return *g_mpi;
 #endif
-  return rl::SingleProcessCommunicator();
+  return SingleProcessCommunicator();
 }
 
-EnvConfig RankEnvConfig(const EnvConfig& job, const rl::Communicator& comm) {
+EnvConfig RankEnvConfig(const EnvConfig& job, const Communicator& comm) {
   EnvConfig rank = job;
   if (job.num_envs % comm.size() != 0) {
     throw ConfigError("env.num_envs",

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "envs/env_config.h"
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 
 namespace hmloco::app {
 
@@ -19,12 +19,12 @@ class JobScope {
 };
 
 // The current job (one process outside a JobScope).
-rl::Communicator& Job();
+Communicator& Job();
 
 // This rank's share of a job's envs: env.num_envs split evenly over the ranks (a ConfigError on
 // env.num_envs when it does not split). The config describes the job, so the same config trains
 // the same thing on any number of ranks.
-EnvConfig RankEnvConfig(const EnvConfig& job, const rl::Communicator& comm);
+EnvConfig RankEnvConfig(const EnvConfig& job, const Communicator& comm);
 
 // After a failure on this rank: in a job of several ranks, ends every rank with `code`;
 // otherwise returns `code`.

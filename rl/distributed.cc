@@ -7,10 +7,6 @@
 namespace hmloco::rl {
 namespace {
 
-void BroadcastMatrix(Communicator& comm, Eigen::MatrixXf* m) {
-  comm.Broadcast(m->data(), static_cast<int>(m->size()));
-}
-
 void BroadcastNormalizer(Communicator& comm, ObservationNormalizer* normalizer) {
   if (!normalizer) return;
   Eigen::VectorXd mean = normalizer->mean(), var = normalizer->var();
@@ -23,36 +19,11 @@ void BroadcastNormalizer(Communicator& comm, ObservationNormalizer* normalizer) 
 
 }  // namespace
 
-Communicator& SingleProcessCommunicator() {
-  static SingleProcess single;
-  return single;
-}
-
 void BroadcastParameters(Communicator& comm, ActorCritic* ac) {
   if (!comm.distributed()) return;
-  for (const nn::Param& p : ac->Parameters()) BroadcastMatrix(comm, p.value);
+  BroadcastParameterValues(comm, ac->Parameters());
   BroadcastNormalizer(comm, ac->actor_normalizer());
   BroadcastNormalizer(comm, ac->critic_normalizer());
-}
-
-void AverageGradients(Communicator& comm, const std::vector<nn::Param>& params,
-                      std::vector<float>* scratch) {
-  if (!comm.distributed()) return;
-  size_t total = 0;
-  for (const nn::Param& p : params) total += static_cast<size_t>(p.grad->size());
-  scratch->resize(total);
-  float* out = scratch->data();
-  for (const nn::Param& p : params) {
-    std::copy(p.grad->data(), p.grad->data() + p.grad->size(), out);
-    out += p.grad->size();
-  }
-  comm.Sum(scratch->data(), static_cast<int>(total));
-  const float inv = 1.0f / static_cast<float>(comm.size());
-  const float* in = scratch->data();
-  for (const nn::Param& p : params) {
-    for (Eigen::Index i = 0; i < p.grad->size(); ++i) p.grad->data()[i] = in[i] * inv;
-    in += p.grad->size();
-  }
 }
 
 void ReduceMoments(Communicator& comm, BatchMoments* m) {

@@ -1,4 +1,4 @@
-// The data-parallel operations of PPO over a Communicator (rl/communicator.h): what each rank
+// The data-parallel operations of PPO over a Communicator (policy/communicator.h): what each rank
 // sums so that all ranks hold the same parameters and take the same step as one process holding
 // every rank's envs would (up to float summation order).
 #pragma once
@@ -10,7 +10,7 @@
 #include "envs/vec_env_interface.h"
 #include "policy/actor_critic.h"
 #include "policy/nn/tensor.h"
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 
 namespace hmloco::rl {
 
@@ -23,12 +23,6 @@ constexpr uint64_t kActionNoiseStream = 0xAC7100000000ULL;  // + the job env ind
 
 // Rank 0's parameters (weights, log-std) and normalizer statistics on every rank.
 void BroadcastParameters(Communicator& comm, ActorCritic* ac);
-
-// Replaces every gradient by its mean over the ranks (one reduction of all gradients packed
-// into `scratch`). Ranks hold equal-sized minibatches, so the mean of their mean-loss gradients
-// is the gradient of the job's minibatch.
-void AverageGradients(Communicator& comm, const std::vector<nn::Param>& params,
-                      std::vector<float>* scratch);
 
 // The job's moments from each rank's: count and mean from sum(n), sum(n * mean); M2 from
 // sum(M2_r + n_r (mean_r - mean)^2), which is exact (no cancellation between large sums).

@@ -11,7 +11,7 @@
 #include "policy/actor_critic.h"
 #include "policy/nn/adam.h"
 #include "rl/adaptive_lr.h"
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 #include "rl/ppo_extension.h"
 #include "rl/rollout_storage.h"
 

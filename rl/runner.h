@@ -13,7 +13,7 @@
 
 #include "envs/vec_env_interface.h"
 #include "policy/actor_critic.h"
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 #include "rl/ppo.h"
 #include "rl/rollout_storage.h"
 

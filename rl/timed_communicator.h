@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdint>
 
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 
 namespace hmloco::rl {
 

@@ -7,7 +7,7 @@
 //
 // Under mpirun / srun (app/job.h) it is one rank of a data-parallel job: the config describes
 // the job, env.num_envs is split evenly over the ranks, and rank 0 alone writes the run
-// directory (rl/communicator.h says what the ranks share).
+// directory (policy/communicator.h says what the ranks share).
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -97,7 +97,7 @@ void RunTrain(const TrainOptions& o) {
   }();
   // Every rank of a job must train the same thing: compared before the first collective that
   // depends on the networks' shapes.
-  rl::Communicator& comm = Job();
+  Communicator& comm = Job();
   rl::RequireSameOnEveryRank(
       comm, rl::Fingerprint(config.doc.Dump() + "\n" + CodeVersion() + "\n" + o.resume + "\n" +
                             o.init_from),

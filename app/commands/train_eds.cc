@@ -8,10 +8,13 @@
 // (epoch, train_loss, val_loss, lr, seconds, val_mae_cm, val_rmse_cm) and the best model by
 // validation loss, eds_model.h5 (EdsModel::Save: grid, modalities and normalization included).
 // Ctrl-C ends training after the current batch; that partial epoch is validated and logged.
+// Under mpirun / srun it is one rank of a data-parallel job (eds_trainer.h): eds.batch_size is
+// the job's, rank 0 alone writes the run directory.
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -20,12 +23,14 @@
 #include "app/commands/command.h"
 #include "app/format.h"
 #include "app/interrupt.h"
+#include "app/job.h"
 #include "app/config/eds_train_config_loader.h"
 #include "app/run_directory.h"
 #include "perception/dataset/dataset_reader.h"
 #include "perception/eds/eds_model.h"
 #include "perception/eds/training/eds_trainer.h"
 #include "perception/eds/training/train_clock.h"
+#include "rl/distributed.h"
 
 namespace hmloco::app {
 namespace {
@@ -73,6 +78,11 @@ void RunTrainEds(const TrainEdsOptions& o) {
     throw std::runtime_error(o.dataset + ": no such dataset file (record one with hmloco dataset)");
   }
   const eds::EdsTrainInputs inputs = ParseInputs(o);
+  Communicator& comm = Job();
+  rl::RequireSameOnEveryRank(
+      comm, rl::Fingerprint(settings.doc.Dump() + "\n" + o.dataset + "\n" + o.modalities + "\n" +
+                            o.depth_ae + "\n" + o.lidar_ae + "\n" + o.out),
+      "configuration (resolved settings, --dataset, --modalities, --depth-ae, --lidar-ae, --out)");
   DatasetReader reader(o.dataset);
   if (!reader.InterruptionNote().empty()) spdlog::warn("{}", reader.InterruptionNote());
   std::string name = "eds";
@@ -86,8 +96,21 @@ void RunTrainEds(const TrainEdsOptions& o) {
   } catch (const ConfigError& e) {
     RethrowWithFile(settings.doc, e);
   }
-  RunDirectory run =
-      RunDirectory::Create(name, settings.doc, o.out, {"eds_model.h5", "metrics.csv"});
+  if (settings.eds.optim.batch_size % comm.size() != 0) {
+    RethrowWithFile(settings.doc,
+                    ConfigError("eds.batch_size",
+                                std::to_string(settings.eds.optim.batch_size) +
+                                    " sequences do not split evenly over " +
+                                    std::to_string(comm.size()) + " ranks: give a multiple of "
+                                    "the rank count"));
+  }
+  // Rank 0 owns the run directory; the others train beside it.
+  std::optional<RunDirectory> run_dir;
+  if (comm.is_root()) {
+    run_dir.emplace(
+        RunDirectory::Create(name, settings.doc, o.out, {"eds_model.h5", "metrics.csv"}));
+  }
+  comm.Barrier();
   spdlog::info("train-eds: {} ({} frames, {} episodes), modalities {}, seq_len {}", o.dataset,
                reader.info().num_frames, reader.info().num_episodes, o.modalities,
                settings.eds.seq_len);
@@ -105,10 +128,15 @@ void RunTrainEds(const TrainEdsOptions& o) {
   const eds::EdsTrainConfig& c = settings.eds;
   spdlog::info("AdamW lr {} wd {}, batch {} sequences, {} epochs, edge_weight {}", c.optim.lr,
                c.optim.weight_decay, c.optim.batch_size, c.optim.epochs, c.loss.edge_weight);
-  const std::string best_file = run.File("eds_model.h5");
-  eds::EpochCsv csv(run.File("metrics.csv"), true);
+  if (comm.distributed()) {
+    spdlog::info("data-parallel: {}, {} sequences per rank and batch", comm.Describe(),
+                 c.optim.batch_size / comm.size());
+  }
+  const std::string best_file = run_dir ? run_dir->File("eds_model.h5") : std::string();
+  std::optional<eds::EpochCsv> csv;
+  if (run_dir) csv.emplace(run_dir->File("metrics.csv"), true);
   auto on_epoch = [&](const eds::EpochStats& s) {
-    csv.Write(s);
+    if (csv) csv->Write(s);
     spdlog::info(
         "epoch {}/{}  train {:.3e}  val {:.3e}{}  MAE {:.2f} cm  RMSE {:.2f} cm  "
         "lr {:.2e}  {:.1f} s  ETA {}",
@@ -117,7 +145,9 @@ void RunTrainEds(const TrainEdsOptions& o) {
   };
   // Ctrl-C ends training after the current batch; that epoch is validated, the best file kept.
   InterruptScope interrupt;
-  const eds::EdsTrainResult result = trainer->Train(best_file, on_epoch, &interrupt.flag());
+  const eds::EdsTrainResult result =
+      trainer->Train(best_file, on_epoch, &interrupt.flag(), &comm);
+  if (!comm.is_root()) return;
   if (result.interrupted) {
     spdlog::warn("interrupted after epoch {} of {}: the best model so far is kept",
                  result.epochs.size(), settings.eds.optim.epochs);

@@ -2,7 +2,7 @@
 // Built only when CMake finds an MPI (HMLOCO_WITH_MPI); the rest of hmloco sees the interface.
 #pragma once
 
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 
 namespace hmloco::rl {
 

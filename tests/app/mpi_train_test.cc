@@ -1,7 +1,8 @@
 // `mpirun -np 2 hmloco train` on the real binary (skipped in a build without MPI): two ranks of
 // N envs train the same parameters as one process of 2N envs; a job resumes on another number
 // of ranks; ranks with different configs, an env count that does not split over the ranks and a
-// killed rank each end the job non-zero within seconds, naming the reason.
+// killed rank each end the job non-zero within seconds, naming the reason. `train-eds` runs as
+// 2 ranks too, its batch split over them.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -16,7 +17,9 @@
 
 #include "app/child_process.h"
 #include "rl/checkpoint.h"
+#include "perception/eds/eds_model.h"
 #include "tests/app/read_file.h"
+#include "tests/app/tiny_dataset.h"
 
 namespace hmloco::app {
 namespace {
@@ -156,7 +159,7 @@ TEST_F(MpiTrainTest, OtherCommandsRefuseToRunAsSeveralRanks) {
                 HMLOCO_SOURCE_DIR "/assets/policies/flat_walk.h5", "--episodes", "1"}),
           dir_ / "eval.log");
   EXPECT_NE(out.status, 0);
-  EXPECT_NE(out.log.find("only `hmloco train` runs data-parallel"), std::string::npos) << out.log;
+  EXPECT_NE(out.log.find("only `hmloco train` and `train-eds` run data-parallel"), std::string::npos) << out.log;
 }
 
 TEST_F(MpiTrainTest, AKilledRankEndsTheJobWithinSeconds) {
@@ -203,6 +206,34 @@ TEST_F(MpiTrainTest, AKilledRankEndsTheJobWithinSeconds) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_FALSE(running(pids.front())) << "rank 0 (pid " << pids.front() << ") still runs";
+}
+
+TEST_F(MpiTrainTest, TrainEdsRunsAsTwoRanksAndRefusesABatchThatDoesNotSplit) {
+  const std::string dataset = (dir_ / "tiny.h5").string();
+  WriteTinyDataset(dataset);
+  auto train_eds = [&](const std::string& out, int batch) {
+    return Join(Join({HMLOCO_MPIEXEC}, Mpirun(2)),
+                {HMLOCO_BINARY, "train-eds", "--dataset", dataset, "--modalities", "depth",
+                 "--seq-len", "5", "--out", (dir_ / out).string(),
+                 "--set", "eds.epochs=2", "--set", "eds.threads=1",
+                 "--set", "eds.batch_size=" + std::to_string(batch),
+                 "--set", "eds.model.fusion_dim=16", "--set", "eds.model.gru_hidden=16",
+                 "--set", "eds.model.head_hidden=16",
+                 "--set", "autoencoder.depth.downsample=2", "--set", "autoencoder.depth.latent_dim=8",
+                 "--set", "autoencoder.depth.conv_channels=[4,4,4,4]"});
+  };
+  const Outcome ok = RunJob(train_eds("eds", 4), dir_ / "eds.log");
+  ASSERT_EQ(ok.status, 0) << ok.log;
+  EXPECT_NE(ok.log.find("data-parallel: MPI, 2 ranks, 2 sequences per rank"), std::string::npos)
+      << ok.log;
+  const std::string metrics = ReadAll((dir_ / "eds/metrics.csv").string());
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 3) << metrics;  // header + 2 epochs
+  EXPECT_EQ(eds::EdsModel::Load((dir_ / "eds/eds_model.h5").string())->config().gru_hidden, 16);
+
+  const Outcome odd = RunJob(train_eds("odd", 3), dir_ / "odd.log");
+  EXPECT_NE(odd.status, 0);
+  EXPECT_NE(odd.log.find("eds.batch_size"), std::string::npos) << odd.log;
+  EXPECT_FALSE(fs::exists(dir_ / "odd"));
 }
 
 #else

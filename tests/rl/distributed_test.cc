@@ -13,7 +13,7 @@
 #include "rl/gae.h"
 #include "rl/runner.h"
 #include "rl/testing/point_mass_env.h"
-#include "thread_communicator.h"
+#include "tests/thread_communicator.h"
 
 namespace hmloco::rl {
 namespace {

@@ -224,16 +224,26 @@ EdsValMetrics EdsTrainer::Evaluate(EdsModel& model) {
 }
 
 EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch,
-                                 const std::atomic<bool>* stop) {
+                                 const std::atomic<bool>* stop, Communicator* comm_or_null) {
   const OptimConfig& o = config_.optim;
+  Communicator& comm = comm_or_null ? *comm_or_null : SingleProcessCommunicator();
+  if (o.batch_size % comm.size() != 0) {
+    throw ConfigError("eds.batch_size",
+                      std::to_string(o.batch_size) + " sequences do not split evenly over " +
+                          std::to_string(comm.size()) + " ranks: give a multiple of the rank count");
+  }
   OmpThreads threads(o.threads);
   EdsModel& model = *model_;
   const EdsConfig& cfg = model.config();
   std::vector<nn::Param> params = model.Parameters();
+  BroadcastParameterValues(comm, params);
+  std::vector<float> grad_scratch;
   nn::AdamW optimizer(params, {.lr = o.lr, .weight_decay = o.weight_decay});
   nn::ReduceLrOnPlateau plateau(
       o.lr, {.factor = o.plateau_factor, .patience = o.plateau_patience, .min_lr = o.min_lr});
-  SequenceSampler sampler(reader_, DatasetSplit::kTrain, config_.seq_len, o.seed);
+  // Rank 0 draws what one process would; the other ranks their own streams.
+  const uint64_t sampler_seed = o.seed + 0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(comm.rank());
+  SequenceSampler sampler(reader_, DatasetSplit::kTrain, config_.seq_len, sampler_seed);
   const int64_t samples = config_.samples_per_epoch > 0 ? config_.samples_per_epoch : train_.frames;
   const int64_t windows_per_epoch = std::max<int64_t>(1, samples / config_.seq_len);
 
@@ -248,11 +258,14 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
     double loss_sum = 0.0;
     int64_t loss_cols = 0;
     for (int64_t w0 = 0; w0 < windows_per_epoch; w0 += o.batch_size) {
-      if (stop != nullptr && stop->load()) {
+      if (!comm.AllTrue(stop == nullptr || !stop->load())) {
         result.interrupted = true;
         break;
       }
-      const int bc = static_cast<int>(std::min<int64_t>(o.batch_size, windows_per_epoch - w0));
+      // This rank's share of the job's batch (the last, partial batch too: equal on every rank).
+      const int bc = static_cast<int>(
+          std::min<int64_t>(o.batch_size, windows_per_epoch - w0) / comm.size());
+      if (bc == 0) break;
       batch.resize(bc);
       for (SequenceWindow& w : batch) w = sampler.Next();
       Gather(model, train_, batch);
@@ -267,10 +280,13 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
       model.ZeroGrad();
       const nn::Matrix& grad_latents = model.BackwardSequence(grad_);
       if (trainable_) model.EncoderBackward(grad_latents);
+      AverageGradients(comm, params, &grad_scratch);
       if (o.grad_clip > 0) nn::ClipGradNorm(params, o.grad_clip);
       optimizer.Step();
     }
-    stats.train_loss = loss_cols > 0 ? loss_sum / static_cast<double>(loss_cols) : 0.0;
+    double sums[2] = {loss_sum, static_cast<double>(loss_cols)};
+    comm.Sum(sums, 2);  // the job's mean training loss
+    stats.train_loss = sums[1] > 0 ? sums[0] / sums[1] : 0.0;
     const EdsValMetrics val = Evaluate(model);
     stats.val_loss = val.loss;
     stats.val_mae = val.mae;
@@ -279,7 +295,7 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
       result.best_val_loss = stats.val_loss;
       result.best_epoch = epoch;
       stats.best = true;
-      model.Save(best_file);
+      if (comm.is_root()) model.Save(best_file);
     }
     optimizer.set_learning_rate(plateau.Step(stats.val_loss));
     clock.Finish(&stats);

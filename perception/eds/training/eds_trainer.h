@@ -15,6 +15,12 @@
 // with the reconstructor (EncoderBackward), frames are read from the file per batch. A used
 // modality without an autoencoder file starts from random weights and is then trained: frozen
 // random encoders would be pointless (the constructor records a warning for the caller).
+//
+// Data-parallel (a Communicator of several ranks, as PPO's: policy/communicator.h): every rank
+// draws its own windows (the sampler seeded per rank), optim.batch_size is the job's batch split
+// evenly over the ranks, gradients are averaged before clipping, and every rank validates on the
+// whole validation split (the same parameters give the same figures), so all ranks keep the
+// same parameters and learning rate; rank 0 alone writes the best model.
 #pragma once
 
 #include <atomic>
@@ -23,6 +29,7 @@
 #include <vector>
 
 #include "perception/dataset/dataset_reader.h"
+#include "policy/communicator.h"
 #include "perception/eds/eds_model.h"
 #include "perception/eds/training/epoch_log.h"
 #include "perception/eds/training/training_config.h"
@@ -63,9 +70,10 @@ class EdsTrainer {
              const AutoencoderTrainConfig& architecture);
 
   // As AutoencoderTrainer::Train: the best model by validation loss to best_file, on_epoch after
-  // each validation, *stop (may be null) ends training after the current batch's epoch.
+  // each validation, *stop (may be null) ends training after the current batch's epoch (on any
+  // rank: the ranks stop together). `comm` (null: one process) makes it one rank of a job.
   EdsTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
-                       const std::atomic<bool>* stop = nullptr);
+                       const std::atomic<bool>* stop = nullptr, Communicator* comm = nullptr);
   // The validation windows (non-overlapping seq_len windows from each episode's start) through
   // `model`, e.g. a model loaded from the best file.
   EdsValMetrics Evaluate(EdsModel& model);

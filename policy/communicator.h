@@ -3,14 +3,17 @@
 // (broadcast from rank 0); gradients, normalizer moments, the KL of the learning-rate schedule,
 // advantage moments and episode statistics are summed over the ranks so that every rank takes
 // the same step. One process is the trivial job: SingleProcess, whose reductions are no-ops, so
-// the single-process path is the same code. rl/mpi/ implements it on MPI.
+// the single-process path is the same code. rl/mpi/ implements it on MPI; rl/distributed.h has
+// PPO's reductions, and any trainer of the network library (the EDS) can use the ones below.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace hmloco::rl {
+#include "policy/nn/tensor.h"
+
+namespace hmloco {
 
 class Communicator {
  public:
@@ -61,4 +64,12 @@ class SingleProcess final : public Communicator {
 // The process-wide single-process communicator (the default of everything that takes one).
 Communicator& SingleProcessCommunicator();
 
-}  // namespace hmloco::rl
+// Replaces every gradient by its mean over the ranks (one reduction of all gradients packed
+// into `scratch`). Ranks hold equal-sized minibatches, so the mean of their mean-loss gradients
+// is the gradient of the job's minibatch.
+void AverageGradients(Communicator& comm, const std::vector<nn::Param>& params,
+                      std::vector<float>* scratch);
+// Rank 0's parameter values on every rank.
+void BroadcastParameterValues(Communicator& comm, const std::vector<nn::Param>& params);
+
+}  // namespace hmloco

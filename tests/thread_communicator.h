@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rl/communicator.h"
+#include "policy/communicator.h"
 
 namespace hmloco::rl::testing {
 
