@@ -9,6 +9,7 @@ target_compile_definitions(hmloco_nn_f64 PUBLIC HMLOCO_NN_DOUBLE)
 add_library(hmloco_nn ALIAS hmloco_nn_f32)
 
 # policy: the Gaussian actor-critic and observation normalizer, on the float network library.
-file(GLOB POLICY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+file(GLOB POLICY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/onnx/*.cc)
 add_library(hmloco_policy STATIC ${POLICY_SOURCES})
 target_link_libraries(hmloco_policy PUBLIC hmloco_nn_f32)

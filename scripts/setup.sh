@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libpng-dev
   libosmesa6-dev ffmpeg               # headless rendering and video encoding
   python3-h5py python3-numpy          # scripts/policy_act.py (docs/policy-format.md) and its test
+  python3-onnx                        # scripts/onnx_check.py (export-policy --format onnx) and its test
   libopenmpi-dev openmpi-bin          # data-parallel training (mpirun -np K hmloco train)
 )
 missing=()

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rl/checkpoint.h"
+#include "tests/app/run_cli.h"
 
 namespace hmloco::app {
 namespace {
@@ -85,6 +86,46 @@ TEST(PolicyFormat, TheFileAloneRebuildsTheActor) {
     EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), tolerance) << name;
     EXPECT_GT(expected.cwiseAbs().maxCoeff(), 0.1f) << name << ": a trivial actor proves nothing";
   }
+  fs::remove_all(dir);
+}
+
+TEST(PolicyFormat, OnnxExportComputesTheSameActions) {
+  const std::string probe = std::string(kPython) + " -c 'import onnx, h5py, numpy' > /dev/null 2>&1";
+  if (std::system(probe.c_str()) != 0) {
+    GTEST_SKIP() << kPython << " lacks onnx / h5py / numpy (scripts/setup.sh)";
+  }
+  const fs::path dir = fs::temp_directory_path() / ("hmloco_onnx_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  // The shipped policies have no normalizer: a small policy with one covers that part of the graph.
+  ActorCriticConfig config;
+  config.actor_hidden_dims = {16, 8};
+  config.critic_hidden_dims = {8};
+  config.actor_obs_normalization = true;
+  ActorCritic normalized(6, 6, 3, config, /*seed=*/4);
+  std::mt19937 gen(5);
+  std::normal_distribution<float> z(1.0f, 3.0f);
+  Eigen::MatrixXf batch(6, 50);
+  for (Eigen::Index i = 0; i < batch.size(); ++i) batch.data()[i] = z(gen);
+  normalized.actor_normalizer()->Update(batch);
+  const std::string normalized_file = (dir / "normalized.h5").string();
+  rl::SaveCheckpoint(normalized_file, normalized, nullptr, rl::CheckpointInfo{});
+  for (const std::string& policy :
+       {std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/flat_walk.h5",
+        std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/terrain_walk.h5", normalized_file}) {
+    const std::string model = (dir / (fs::path(policy).stem().string() + ".onnx")).string();
+    ASSERT_EQ(RunHmloco({"export-policy", "--checkpoint", policy, "--out", model, "--format",
+                         "onnx"}),
+              0);
+    // onnx.checker, shape inference, and the graph's actions against the file's actor.
+    const std::string command = std::string(kPython) + " " + HMLOCO_SOURCE_DIR +
+                                "/scripts/onnx_check.py " + model + " " + policy +
+                                " --tolerance 1e-4";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  EXPECT_NE(RunHmloco({"export-policy", "--checkpoint", std::string(HMLOCO_SOURCE_DIR) +
+                       "/assets/policies/flat_walk.h5", "--out", (dir / "x.onnx").string(),
+                       "--format", "tflite"}),
+            0);  // not one of h5, onnx
   fs::remove_all(dir);
 }
 
