@@ -43,11 +43,19 @@ void ValidateSim(const SimConfig& sim) {
   SolverKeyword(sim.solver);
 }
 
-double Elevation(const TerrainMap& terrain) {
-  return std::max(terrain.max_height() - terrain.min_height(), kMinElevation);
+double Elevation(const TerrainMap& terrain) { return HeightfieldElevation(terrain); }
+
+// The heightfield's cells (nrow x ncol) and half extents: the map's, or a window of it.
+struct HfieldShape {
+  int nrow, ncol;
+  double half_x, half_y;
+};
+
+HfieldShape MapShape(const TerrainMap& terrain) {
+  return {terrain.nrow(), terrain.ncol(), terrain.half_x(), terrain.half_y()};
 }
 
-std::string SceneXml(const SimConfig& sim, const TerrainMap& terrain,
+std::string SceneXml(const SimConfig& sim, const TerrainMap& terrain, const HfieldShape& hfield,
                      const std::string& robot_file) {
   std::ostringstream x;
   x.precision(17);
@@ -69,9 +77,9 @@ std::string SceneXml(const SimConfig& sim, const TerrainMap& terrain,
     << "    <material name=\"terrain_mat\" texture=\"terrain_tex\" texrepeat=\"1 1\""
        " texuniform=\"true\"/>\n";
   if (!terrain.is_plane()) {
-    x << "    <hfield name=\"terrain\" nrow=\"" << terrain.nrow() << "\" ncol=\"" << terrain.ncol()
-      << "\" size=\"" << terrain.half_x() << " " << terrain.half_y() << " " << Elevation(terrain)
-      << " " << kHfieldBase << "\"/>\n";
+    x << "    <hfield name=\"terrain\" nrow=\"" << hfield.nrow << "\" ncol=\"" << hfield.ncol
+      << "\" size=\"" << hfield.half_x << " " << hfield.half_y << " " << Elevation(terrain) << " "
+      << kHfieldBase << "\"/>\n";
   }
   x << "  </asset>\n"
     << "  <worldbody>\n"
@@ -120,8 +128,14 @@ std::string ResolveRepoPath(const std::string& path) {
   return std::string(HMLOCO_SOURCE_DIR) + "/" + path;
 }
 
-MjModelPtr BuildSceneModel(const RobotConfig& robot, const SimConfig& sim,
-                           const TerrainMap& terrain) {
+double HeightfieldElevation(const TerrainMap& terrain) {
+  return std::max(terrain.max_height() - terrain.min_height(), kMinElevation);
+}
+
+namespace {
+
+MjModelPtr LoadScene(const RobotConfig& robot, const SimConfig& sim, const TerrainMap& terrain,
+                     const HfieldShape& hfield) {
   InstallMujocoHandlers();
   ValidateSim(sim);
   std::error_code ec;
@@ -129,7 +143,7 @@ MjModelPtr BuildSceneModel(const RobotConfig& robot, const SimConfig& sim,
   if (robot.mjcf.empty() || ec || !fs::is_regular_file(robot_path, ec)) {
     throw ConfigError("robot.mjcf", "no robot model file '" + robot.mjcf + "'");
   }
-  const std::string xml = SceneXml(sim, terrain, robot_path.filename().string());
+  const std::string xml = SceneXml(sim, terrain, hfield, robot_path.filename().string());
 
   // mjVFS holds fixed arrays of names (about 2 MB): keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
@@ -162,8 +176,27 @@ MjModelPtr BuildSceneModel(const RobotConfig& robot, const SimConfig& sim,
   m->opt.iterations = sim.iterations;
   m->opt.solver = sim.solver == "newton" ? mjSOL_NEWTON : sim.solver == "cg" ? mjSOL_CG : mjSOL_PGS;
   m->opt.cone = sim.cone == "elliptic" ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
-  if (!terrain.is_plane()) FillHeightfield(terrain, m);
   return model;
+}
+
+}  // namespace
+
+MjModelPtr BuildSceneModel(const RobotConfig& robot, const SimConfig& sim,
+                           const TerrainMap& terrain) {
+  MjModelPtr model = LoadScene(robot, sim, terrain, MapShape(terrain));
+  if (!terrain.is_plane()) FillHeightfield(terrain, model.get());
+  return model;
+}
+
+MjModelPtr BuildWindowSceneModel(const RobotConfig& robot, const SimConfig& sim,
+                                 const TerrainMap& terrain, int window_nrow, int window_ncol) {
+  if (terrain.is_plane()) return BuildSceneModel(robot, sim, terrain);
+  const int nrow = std::clamp(window_nrow, 2, terrain.nrow());
+  const int ncol = std::clamp(window_ncol, 2, terrain.ncol());
+  // Cell spacing as the map's: half extent = (cells - 1) / 2 x spacing.
+  const double dx = 2.0 * terrain.half_x() / (terrain.ncol() - 1);
+  const double dy = 2.0 * terrain.half_y() / (terrain.nrow() - 1);
+  return LoadScene(robot, sim, terrain, {nrow, ncol, 0.5 * (ncol - 1) * dx, 0.5 * (nrow - 1) * dy});
 }
 
 }  // namespace hmloco

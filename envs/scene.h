@@ -30,4 +30,13 @@ std::string ResolveRepoPath(const std::string& path);
 MjModelPtr BuildSceneModel(const RobotConfig& robot, const SimConfig& sim,
                            const TerrainMap& terrain);
 
+// The same scene for drawing only, its heightfield cut to a window of window_nrow x window_ncol
+// cells at the map's resolution (at most the map's) and left at zero: envs/render/terrain_window.h
+// fills it around the robot and moves it. Bodies, joints and geoms are those of BuildSceneModel,
+// so the physics model's mjData draws with it.
+MjModelPtr BuildWindowSceneModel(const RobotConfig& robot, const SimConfig& sim,
+                                 const TerrainMap& terrain, int window_nrow, int window_ncol);
+// The heightfield's elevation range (m): data in [0, 1] map to [min_height, min_height + it].
+double HeightfieldElevation(const TerrainMap& terrain);
+
 }  // namespace hmloco

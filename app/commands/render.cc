@@ -49,6 +49,7 @@ struct RenderOptions {
   bool no_heightmap = false;
   std::string ffmpeg = "ffmpeg";
   uint64_t seed = 1;
+  double window_m = 16.0;  // side of the terrain window drawn around the robot; 0: the whole map
 };
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
@@ -99,7 +100,15 @@ void RunRender(const RenderOptions& o) {
   render_config.render.height = o.height;
   const EnvSpec& spec = env->spec();
   const HeightmapGrid& grid = spec.heightmap_grid;
-  RolloutRenderer renderer(env->model(), grid, config.env.heightmap.base_offset, render_config);
+  // A window of the terrain around the robot, so a frame costs the same on any map.
+  std::unique_ptr<TerrainWindow> window;
+  if (o.window_m > 0 && !env->terrain().is_plane()) {
+    window = std::make_unique<TerrainWindow>(env->config().robot, env->config().sim, env->terrain(),
+                                             TerrainWindowConfig{o.window_m, o.window_m / 4});
+  }
+  RolloutRenderer renderer(window ? window->model() : env->model(), grid,
+                           config.env.heightmap.base_offset, render_config);
+  renderer.set_terrain_window(window.get());
 
   CreateParent(o.out);
   VideoOptions video_options;
@@ -159,6 +168,12 @@ void RunRender(const RenderOptions& o) {
     step_s += Seconds(t0, t1);
     render_s += Seconds(t1, t2);
     encode_s += Seconds(t2, t3);
+    // Progress of long renders, every 10 % (and at least every 250 frames).
+    const int every = std::max(1, std::min(250, frames / 10));
+    if (frames >= 50 && (f + 1) % every == 0 && f + 1 < frames) {
+      spdlog::info("render: frame {}/{} ({:.0f} ms per frame so far)", f + 1, frames,
+                   1e3 * (step_s + render_s + encode_s) / (f + 1));
+    }
   }
   video.Close();
   spdlog::info(
@@ -212,6 +227,10 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--ffmpeg", o->ffmpeg, "ffmpeg binary (name on PATH or path)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of --random-policy")->capture_default_str();
+  cmd->add_option("--window", o->window_m,
+                  "side (m) of the terrain window drawn around the robot (0: the whole map)")
+      ->capture_default_str()
+      ->check(InRange(0, 10000));
   cmd->callback([o]() { RunRender(*o); });
 }
 

@@ -64,6 +64,11 @@ void OffscreenRenderer::Render() {
   mjr_render(viewport, &scene_, &context_);
 }
 
+void OffscreenRenderer::UploadHeightfield(int hfield_id) {
+  gl_->MakeCurrent();
+  mjr_uploadHField(model_, &context_, hfield_id);
+}
+
 void OffscreenRenderer::ReadPixels(unsigned char* rgb, float* depth) {
   if (rgb == nullptr && depth == nullptr) return;
   gl_->MakeCurrent();

@@ -52,6 +52,9 @@ class OffscreenRenderer {
 
   // Draws the scene into the offscreen buffer.
   void Render();
+  // Sends the model's heightfield `hfield_id` to the GL context again after its data changed
+  // (MuJoCo uploads heightfields once, when the context is made).
+  void UploadHeightfield(int hfield_id);
   // Reads the last Render(); either pointer may be null. Top row first.
   //   rgb   (height x width x 3) bytes
   //   depth (height x width) distance along the optical axis in metres; the far plane where

@@ -23,8 +23,12 @@ const std::vector<unsigned char>& RolloutRenderer::RenderFrame(
     const mjData* data, const RobotState& state, std::span<const HeightmapLayer> layers,
     double dt) {
   camera_.Update(state.base_pos_w, state.base_yaw, dt);
+  if (window_ && window_->Follow(state.base_pos_w.x(), state.base_pos_w.y())) {
+    renderer_.UploadHeightfield(window_->hfield_id());
+  }
   renderer_.UpdateScene(data, camera_.camera());
   mjvScene* scene = renderer_.scene();
+  if (window_) window_->PlaceTerrainGeom(scene);
   if (config_.draw_velocity) AddVelocityArrows(scene, state, config_.overlay);
   for (const HeightmapLayer& layer : layers) {
     if (layer.values == nullptr) continue;

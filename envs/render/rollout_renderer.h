@@ -21,6 +21,7 @@
 #include "envs/render/follow_camera.h"
 #include "envs/render/offscreen_renderer.h"
 #include "envs/render/robot_overlay.h"
+#include "envs/render/terrain_window.h"
 #include "envs/robot_state.h"
 
 namespace hmloco {
@@ -53,6 +54,10 @@ class RolloutRenderer {
   const std::vector<unsigned char>& RenderFrame(const mjData* data, const RobotState& state,
                                                 std::span<const HeightmapLayer> layers, double dt);
 
+  // Draws `window`'s terrain instead of the whole map (the renderer must have been built with
+  // window->model(); null: the model's own terrain). The window must outlive the renderer.
+  void set_terrain_window(TerrainWindow* window) { window_ = window; }
+
   int width() const { return renderer_.width(); }
   int height() const { return renderer_.height(); }
   OffscreenRenderer& renderer() { return renderer_; }
@@ -64,6 +69,7 @@ class RolloutRenderer {
   double base_offset_;
   OffscreenRenderer renderer_;
   FollowCamera camera_;
+  TerrainWindow* window_ = nullptr;
   Eigen::Matrix3Xd points_;         // (3 x num_points) world positions of one layer
   std::vector<unsigned char> rgb_;  // (height x width x 3)
 };
