@@ -81,6 +81,14 @@ class MpiTrainTest : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("hmloco_mpi_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
+    // A machine where the launcher itself cannot start two processes (no shared memory, a
+    // sandbox without process spawning) says so and skips, rather than failing hmloco's tests.
+    const Outcome probe = RunJob(Join(Join({HMLOCO_MPIEXEC}, Mpirun(2)), {"/bin/true"}),
+                                 dir_ / "probe.log");
+    if (probe.status != 0) {
+      GTEST_SKIP() << HMLOCO_MPIEXEC << " cannot start 2 processes here (status " << probe.status
+                   << "):\n" << probe.log;
+    }
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::vector<std::string> MpiTrain(int ranks, const fs::path& run_dir, int iterations) {
