@@ -152,6 +152,16 @@ void RunTrain(const TrainOptions& o) {
     if (!fs::exists(resume.checkpoint)) {
       throw std::runtime_error(resume.checkpoint + ": no checkpoint to resume from");
     }
+    // The checkpoint must belong to this run's robot and env (a file copied in from another run
+    // could have the same sizes and other joints, gains or timing).
+    const std::vector<std::string> mismatches =
+        ContractMismatches(rl::ReadCheckpointInfo(resume.checkpoint).contract, contract);
+    if (!mismatches.empty()) {
+      std::string list;
+      for (const std::string& m : mismatches) list += "\n  " + m;
+      throw std::runtime_error(resume.checkpoint + ": written for another robot or env than " +
+                               resume.dir + "/config.yaml describes:" + list);
+    }
     const rl::CheckpointInfo resumed = rl::LoadRunnerCheckpoint(resume.checkpoint, &runner);
     if (config.ppo.max_iterations <= runner.iteration()) {
       throw ConfigError("ppo.max_iterations",

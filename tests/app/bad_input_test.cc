@@ -167,6 +167,19 @@ TEST_F(BadInput, AResumeThatWouldChangeTheRunIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(Snapshot(dir_), before);
 }
 
+TEST_F(BadInput, AResumeFromACheckpointOfAnotherRobotOrEnvIsRefused) {
+  const fs::path run = TrainRun("run");
+  // Another run whose robot differs in its action scale only (same sizes everywhere).
+  const fs::path other = TrainRun("other", {"--set", "robot.action_scale=0.5"});
+  fs::copy_file(other / "checkpoint.h5", run / "checkpoint.h5",
+                fs::copy_options::overwrite_existing);
+  const auto before = Snapshot(run);
+  ExpectFailureNaming(
+      RunCapturing({"train", "--resume", run.string(), "--set", "ppo.max_iterations=2"}),
+      {(run / "checkpoint.h5").string(), "another robot or env", "action_scale"});
+  EXPECT_EQ(Snapshot(run), before);
+}
+
 TEST_F(BadInput, ADirectoryInUseByAnotherProcessIsRefused) {
   const fs::path run = TrainRun("run");
   const auto before = Snapshot(run);
