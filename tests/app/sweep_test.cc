@@ -43,6 +43,24 @@ class SweepTest : public ::testing::Test {
     }
     return "";
   }
+  // Two one-iteration variants, the second failing (an unknown heightmap source), evaluated on
+  // one short suite entry.
+  std::string TinySweep(int episodes, const std::string& episode_length_s) {
+    return Write("tiny.yaml",
+                 "set:\n"
+                 "  env.num_envs: 4\n"
+                 "  env.threads: 1\n"
+                 "  terrain.num_levels: 2\n"
+                 "  terrain.types: [flat, rough]\n"
+                 "  ppo.num_steps_per_env: 8\n"
+                 "  ppo.num_mini_batches: 1\n"
+                 "budget: {iterations: 1}\n"
+                 "grid:\n"
+                 "  heightmap.source: [ground_truth, no_such_source]\n"
+                 "eval:\n"
+                 "  episodes: " + std::to_string(episodes) + "\n"
+                 "  suite: {short: {env.episode_length_s: " + episode_length_s + "}}\n");
+  }
   fs::path dir_;
 };
 
@@ -88,20 +106,7 @@ TEST_F(SweepTest, BadKeysTypesAndListsNameTheSweepFileAndKey) {
 }
 
 TEST_F(SweepTest, FailedRunIsRecordedFinishedRunIsSkippedOnResume) {
-  const std::string file = Write("tiny.yaml",
-                                 "set:\n"
-                                 "  env.num_envs: 4\n"
-                                 "  env.threads: 1\n"
-                                 "  terrain.num_levels: 2\n"
-                                 "  terrain.types: [flat, rough]\n"
-                                 "  ppo.num_steps_per_env: 8\n"
-                                 "  ppo.num_mini_batches: 1\n"
-                                 "budget: {iterations: 1}\n"
-                                 "grid:\n"
-                                 "  heightmap.source: [ground_truth, no_such_source]\n"
-                                 "eval:\n"
-                                 "  episodes: 2\n"
-                                 "  suite: {short: {env.episode_length_s: 1.0}}\n");
+  const std::string file = TinySweep(2, "1.0");
   const fs::path out = dir_ / "out";
   const std::vector<std::string> args = {"sweep", "--config", file, "--out", out.string(),
                                          "--binary", HMLOCO_BINARY};
@@ -138,20 +143,7 @@ TEST_F(SweepTest, FailedRunIsRecordedFinishedRunIsSkippedOnResume) {
 }
 
 TEST_F(SweepTest, SlurmArrayScriptRunsOneRunPerTaskAndTheSummaryAfter) {
-  const std::string file = Write("tiny.yaml",
-                                 "set:\n"
-                                 "  env.num_envs: 4\n"
-                                 "  env.threads: 1\n"
-                                 "  terrain.num_levels: 2\n"
-                                 "  terrain.types: [flat, rough]\n"
-                                 "  ppo.num_steps_per_env: 8\n"
-                                 "  ppo.num_mini_batches: 1\n"
-                                 "budget: {iterations: 1}\n"
-                                 "grid:\n"
-                                 "  heightmap.source: [ground_truth, no_such_source]\n"
-                                 "eval:\n"
-                                 "  episodes: 1\n"
-                                 "  suite: {short: {env.episode_length_s: 0.5}}\n");
+  const std::string file = TinySweep(1, "0.5");
   const fs::path out = dir_ / "out", script = dir_ / "sweep.sbatch";
   ASSERT_EQ(RunHmloco({"sweep", "--config", file, "--out", out.string(), "--binary", HMLOCO_BINARY,
                        "--slurm", script.string(), "--slurm-cpus", "6", "--slurm-partition",
