@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 namespace hmloco::rl {
@@ -27,29 +28,34 @@ void BroadcastParameters(Communicator& comm, ActorCritic* ac) {
 }
 
 void ReduceMoments(Communicator& comm, BatchMoments* m) {
+  Eigen::VectorXd scratch;
+  ReduceMoments(comm, m, &scratch);
+}
+
+void ReduceMoments(Communicator& comm, BatchMoments* m, Eigen::VectorXd* sums) {
   if (!comm.distributed()) return;
   const Eigen::Index dim = m->mean.size();
-  // [n, n * mean] summed: the job's count and mean.
-  Eigen::VectorXd sums(dim + 1);
-  sums[0] = m->count;
-  sums.tail(dim) = m->mean * m->count;
-  comm.Sum(sums.data(), static_cast<int>(sums.size()));
-  const double total = sums[0];
+  // [n, n * mean] summed: the job's count and mean (resizing to the same size does not allocate).
+  sums->resize(dim + 1);
+  (*sums)[0] = m->count;
+  sums->tail(dim) = m->mean * m->count;
+  comm.Sum(sums->data(), static_cast<int>(sums->size()));
+  const double total = (*sums)[0];
   if (total == 0.0) {
     m->count = 0.0;
     return;
   }
-  const Eigen::VectorXd mean = sums.tail(dim) / total;
+  sums->tail(dim) /= total;  // the job's mean
   // M2 about the job's mean: M2_r + n_r (mean_r - mean)^2, summed.
-  Eigen::VectorXd m2 = m->m2 + m->count * (m->mean - mean).array().square().matrix();
-  comm.Sum(m2.data(), static_cast<int>(dim));
+  m->m2.array() += m->count * (m->mean - sums->tail(dim)).array().square();
+  comm.Sum(m->m2.data(), static_cast<int>(dim));
   m->count = total;
-  m->mean = mean;
-  m->m2 = m2;
+  m->mean = sums->tail(dim);
 }
 
 MomentsReducer MakeMomentsReducer(Communicator& comm) {
-  return [&comm](BatchMoments* m) { ReduceMoments(comm, m); };
+  auto scratch = std::make_shared<Eigen::VectorXd>();
+  return [&comm, scratch](BatchMoments* m) { ReduceMoments(comm, m, scratch.get()); };
 }
 
 MeanStd ReduceMeanStd(Communicator& comm, const float* values, int64_t count) {

@@ -27,7 +27,9 @@ void BroadcastParameters(Communicator& comm, ActorCritic* ac);
 // The job's moments from each rank's: count and mean from sum(n), sum(n * mean); M2 from
 // sum(M2_r + n_r (mean_r - mean)^2), which is exact (no cancellation between large sums).
 void ReduceMoments(Communicator& comm, BatchMoments* moments);
-// A normalizer reducer bound to `comm` (which must outlive it).
+// The same with a caller-kept buffer (dim + 1), so the per-step path does not allocate.
+void ReduceMoments(Communicator& comm, BatchMoments* moments, Eigen::VectorXd* scratch);
+// A normalizer reducer bound to `comm` (which must outlive it), with its own scratch buffer.
 MomentsReducer MakeMomentsReducer(Communicator& comm);
 
 // Mean and standard deviation (unbiased, as torch.std) of `values` over every rank's values.
