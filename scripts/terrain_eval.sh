@@ -4,6 +4,7 @@
 # 8 cm, and the flat tile type; 20 episodes of 20 s each by default. Writes OUT/<terrain>/eval.json
 # and prints a markdown table (fall rate with its 95 % interval, tracking errors).
 # Usage: scripts/terrain_eval.sh POLICY.h5 OUT_DIR [EPISODES] [--set ...]
+# (HMLOCO=path/to/hmloco picks another binary, e.g. a copy that a rebuild cannot replace mid-run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 policy=$1 out=$2 episodes=${3:-20}
@@ -22,7 +23,7 @@ order=(stairs_up_15cm stairs_down_15cm slope_up_0.3 slope_down_0.3 boxes_15cm ro
 for name in "${order[@]}"; do
   sets=(--set terrain.mode=curriculum --set terrain.curriculum=false --set "terrain.type_shares=[]")
   for kv in ${suite[$name]}; do sets+=(--set "$kv"); done
-  build/hmloco eval --checkpoint "$policy" --episodes "$episodes" --out "$out/$name" \
+  "${HMLOCO:-build/hmloco}" eval --checkpoint "$policy" --episodes "$episodes" --out "$out/$name" \
     "${sets[@]}" "$@" > /dev/null 2> "$out.$name.log" || { cat "$out.$name.log"; exit 1; }
   rm -f "$out.$name.log"
 done
