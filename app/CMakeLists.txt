@@ -9,7 +9,8 @@ execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_
 set(HMLOCO_CODE_VERSION "${PROJECT_VERSION}-${HMLOCO_GIT}")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_library(hmloco_app STATIC ${APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
-target_link_libraries(hmloco_app PUBLIC hmloco_rl hmloco_perception hmloco_envs hmloco_policy
+target_link_libraries(hmloco_app PUBLIC hmloco_rl hmloco_rl_bench hmloco_perception
+  hmloco_perception_bench hmloco_render hmloco_envs hmloco_policy
   yaml-cpp spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
 if(TARGET hmloco_rl_mpi)
   target_link_libraries(hmloco_app PUBLIC hmloco_rl_mpi)

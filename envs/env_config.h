@@ -5,22 +5,12 @@
 #pragma once
 
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "envs/config_error.h"
+
 namespace hmloco {
-
-// Thrown by constructors for invalid configuration; `path` is the dotted config path.
-class ConfigError : public std::runtime_error {
- public:
-  ConfigError(const std::string& path, const std::string& message)
-      : std::runtime_error(path + ": " + message), path_(path) {}
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 struct SimConfig {
   double dt = 0.005;   // physics step (s)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "policy/gaussian.h"
 #include "policy/nn/activation.h"
 #include "policy/nn/random.h"

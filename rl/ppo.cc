@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "policy/gaussian.h"
 #include "policy/nn/grad_clip.h"
 #include "rl/distributed.h"

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "envs/terrain/uniform_rng.h"
 #include "policy/nn/random.h"
 #include "rl/distributed.h"

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 
 namespace hmloco::rl {
 namespace {

@@ -19,8 +19,12 @@ endfunction()
 hmloco_add_tests(nn hmloco_nn_f64)
 hmloco_add_tests(policy hmloco_policy)
 hmloco_add_tests(envs hmloco_envs)
-hmloco_add_tests(rl hmloco_rl)
-hmloco_add_tests(perception hmloco_perception)
+hmloco_add_tests(rl "hmloco_rl;hmloco_rl_testing;hmloco_rl_bench")
+hmloco_add_tests(perception "hmloco_perception;hmloco_perception_bench")
+# Only the rendering tests link the renderer (and OSMesa).
+foreach(test envs_render_test envs_terrain_window_test)
+  target_link_libraries(${test} PRIVATE hmloco_render)
+endforeach()
 hmloco_add_tests(app hmloco_app)
 
 # The env-info, sweep, kill and full-disk tests also run the real binary.

@@ -58,11 +58,11 @@ void ReadEdsTrainConfig(ConfigReader r, eds::EdsTrainConfig* c) {
   loss.Get("edge_weight", &c->loss.edge_weight, 0.0, 1e6);
   loss.Finish();
   ConfigReader model = r.Child("model");
-  model.Get("fusion_dim", &c->fusion_dim, 1, 1 << 16);
-  model.Get("gru_hidden", &c->gru_hidden, 1, 1 << 16);
-  model.Get("gru_layers", &c->gru_layers, 1, 64);
-  model.Get("head_hidden", &c->head_hidden, 1, 1 << 16);
-  model.Get("head_activation", &c->head_activation);
+  model.Get("fusion_dim", &c->reconstructor.fusion_dim, 1, 1 << 16);
+  model.Get("gru_hidden", &c->reconstructor.gru_hidden, 1, 1 << 16);
+  model.Get("gru_layers", &c->reconstructor.gru_layers, 1, 64);
+  model.Get("head_hidden", &c->reconstructor.head_hidden, 1, 1 << 16);
+  model.Get("head_activation", &c->reconstructor.head_activation);
   model.Finish();
   r.Finish();
   Validated(r, [&] { c->Validate("eds"); });

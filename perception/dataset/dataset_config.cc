@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 
 namespace hmloco {
 namespace {

@@ -5,24 +5,11 @@
 #include <utility>
 
 #include "perception/dataset/dataset_format.h"
-#include "perception/dataset/hdf5_attributes.h"
+#include "perception/dataset/dataset_metadata.h"
+#include "policy/nn/hdf5_attributes.h"
 #include "policy/nn/hdf5_error.h"
 
 namespace hmloco {
-namespace {
-
-std::vector<std::string> SplitCommas(const std::string& s) {
-  std::vector<std::string> out;
-  size_t begin = 0;
-  while (begin <= s.size() && !s.empty()) {
-    const size_t end = std::min(s.find(',', begin), s.size());
-    out.push_back(s.substr(begin, end - begin));
-    begin = end + 1;
-  }
-  return out;
-}
-
-}  // namespace
 
 DatasetReader::DatasetReader(const std::string& path) : path_(path) {
   nn::CaptureHdf5Errors();
@@ -48,25 +35,11 @@ DatasetReader::DatasetReader(const std::string& path) : path_(path) {
       throw DatasetError(path + ": incomplete: the writer was interrupted; re-run hmloco dataset");
     }
     DatasetInfo& in = info_;
+    static_cast<DatasetMetadata&>(in) = ReadDatasetMetadata(file_, path);
     DatasetLayout& l = in.layout;
     in.num_episodes = static_cast<int>(ReadIntAttribute(file_, "num_episodes", path));
     in.num_frames = ReadIntAttribute(file_, "num_frames", path);
-    in.sequence_length = static_cast<int>(ReadIntAttribute(file_, "sequence_length", path));
-    in.frame_rate = ReadDoubleAttribute(file_, "frame_rate", path);
     in.interrupted = ReadIntAttribute(file_, "interrupted", path) != 0;
-    l.grid_nx = static_cast<int>(ReadIntAttribute(file_, "grid_nx", path));
-    l.grid_ny = static_cast<int>(ReadIntAttribute(file_, "grid_ny", path));
-    in.grid_resolution = ReadDoubleAttribute(file_, "grid_resolution", path);
-    in.grid_length = ReadDoubleAttribute(file_, "grid_length", path);
-    in.grid_width = ReadDoubleAttribute(file_, "grid_width", path);
-    in.grid_offset_x = ReadDoubleAttribute(file_, "grid_offset_x", path);
-    in.grid_base_offset = ReadDoubleAttribute(file_, "grid_base_offset", path);
-    in.grid_clip = ReadDoubleAttribute(file_, "grid_clip", path);
-    in.sensors_config = ReadStringAttribute(file_, "sensors_config", path);
-    in.config = ReadStringAttribute(file_, "config", path);
-    in.driver = ReadStringAttribute(file_, "driver", path);
-    in.terrain_types = SplitCommas(ReadStringAttribute(file_, "terrain_types", path));
-    in.terrain_levels = static_cast<int>(ReadIntAttribute(file_, "terrain_levels", path));
 
     // Image sizes come from the datasets themselves.
     depth_ = Open("depth", 3, {});

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "envs/random.h"
+#include "perception/dataset/dataset_metadata.h"
 #include "perception/dataset/dataset_split.h"
 #include "perception/dataset/episode_buffer.h"
 
@@ -24,20 +25,11 @@ class DatasetError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct DatasetInfo {
-  DatasetLayout layout;
+// What the file says about itself (written by the writer), and what it holds.
+struct DatasetInfo : DatasetMetadata {
   int num_episodes = 0;
   int64_t num_frames = 0;
-  int sequence_length = 0;
-  double frame_rate = 0.0;
-  bool interrupted = false;
-  double grid_resolution = 0, grid_length = 0, grid_width = 0, grid_offset_x = 0;
-  double grid_base_offset = 0, grid_clip = 0;
-  std::string sensors_config;  // JSON
-  std::string config;          // resolved YAML
-  std::string driver;
-  std::vector<std::string> terrain_types;
-  int terrain_levels = 0;
+  bool interrupted = false;  // the recording was stopped early and kept its episodes
 };
 
 // One sequence of `length` consecutive frames of one episode. Samples are columns: column t is

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "perception/dataset/dataset_format.h"
-#include "perception/dataset/hdf5_attributes.h"
+#include "policy/nn/hdf5_attributes.h"
 #include "policy/nn/hdf5_error.h"
 
 namespace hmloco {
@@ -97,31 +97,7 @@ DatasetWriter::DatasetWriter(const std::string& path, const DatasetMetadata& met
     WriteIntAttribute(f, "interrupted", 0);
     WriteIntAttribute(f, "num_episodes", 0);
     WriteIntAttribute(f, "num_frames", 0);
-    WriteIntAttribute(f, "sequence_length", metadata.sequence_length);
-    WriteDoubleAttribute(f, "frame_rate", metadata.frame_rate);
-    WriteStringAttribute(f, "sensors_config", metadata.sensors_config);
-    WriteStringAttribute(f, "config", metadata.config);
-    WriteStringAttribute(f, "driver", metadata.driver);
-    WriteStringAttribute(f, "checkpoint", metadata.checkpoint);
-    std::string types;
-    for (const std::string& t : metadata.terrain_types) types += (types.empty() ? "" : ",") + t;
-    WriteStringAttribute(f, "terrain_types", types);
-    WriteIntAttribute(f, "terrain_levels", metadata.terrain_levels);
-    WriteIntAttribute(f, "depth_noise_applied", 0);
-    WriteIntAttribute(f, "lidar_noise_applied", 1);
-    WriteStringAttribute(f, "noise_note",
-                         "depth is clean (trainers add depth noise and occlusions themselves); "
-                         "the LiDAR's range noise and dropped returns are applied before the "
-                         "projection, as part of the sensor");
-    WriteStringAttribute(f, "state_fields", kDatasetStateFields);
-    WriteIntAttribute(f, "grid_nx", l.grid_nx);
-    WriteIntAttribute(f, "grid_ny", l.grid_ny);
-    WriteDoubleAttribute(f, "grid_resolution", metadata.grid_resolution);
-    WriteDoubleAttribute(f, "grid_length", metadata.grid_length);
-    WriteDoubleAttribute(f, "grid_width", metadata.grid_width);
-    WriteDoubleAttribute(f, "grid_offset_x", metadata.grid_offset_x);
-    WriteDoubleAttribute(f, "grid_base_offset", metadata.grid_base_offset);
-    WriteDoubleAttribute(f, "grid_clip", metadata.grid_clip);
+    WriteDatasetMetadata(f, metadata);
     f.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
     const std::string reason = nn::Hdf5FailureText(e);

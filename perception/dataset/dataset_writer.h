@@ -10,25 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "perception/dataset/dataset_metadata.h"
 #include "perception/dataset/dataset_split.h"
 #include "perception/dataset/episode_buffer.h"
 
 namespace hmloco {
-
-struct DatasetMetadata {
-  DatasetLayout layout;
-  int sequence_length = 64;
-  double frame_rate = 10.0;
-  // Heightmap grid.
-  double grid_resolution = 0.0, grid_length = 0.0, grid_width = 0.0, grid_offset_x = 0.0;
-  double grid_base_offset = 0.0, grid_clip = 0.0;
-  std::string sensors_config;  // JSON
-  std::string config;          // resolved YAML
-  std::string driver = "scripted_walk";
-  std::string checkpoint;
-  std::vector<std::string> terrain_types;  // column -> name
-  int terrain_levels = 1;
-};
 
 struct DatasetWriteOptions {
   int compression = 2;   // deflate level, 0 = none

@@ -82,7 +82,7 @@ struct GemmShape {
 // columns; the backward recomputes fusion and head forward on all T*B columns, takes weight and
 // input gradients on T*B columns, and the GRU's recurrent input gradient step by step.
 std::vector<GemmShape> TrainingGemms(const EdsConfig& c, int steps, int batch) {
-  const int tb = steps * batch, h = c.gru_hidden;
+  const int tb = steps * batch, h = c.reconstructor.gru_hidden;
   std::vector<GemmShape> s;
   auto linear = [&](int in, int out) {
     s.push_back({out, batch, in, false, false, steps});  // forward per step
@@ -90,9 +90,9 @@ std::vector<GemmShape> TrainingGemms(const EdsConfig& c, int steps, int batch) {
     s.push_back({out, in, tb, false, true, 1});          // dW = dY X^T
     s.push_back({in, tb, out, true, false, 1});          // dX = W^T dY
   };
-  linear(c.fusion_input_dim(), c.fusion_dim);
-  for (int l = 0; l < c.gru_layers; ++l) {
-    const int in = l == 0 ? c.fusion_dim : h;
+  linear(c.fusion_input_dim(), c.reconstructor.fusion_dim);
+  for (int l = 0; l < c.reconstructor.gru_layers; ++l) {
+    const int in = l == 0 ? c.reconstructor.fusion_dim : h;
     s.push_back({3 * h, batch, in, false, false, steps});  // W_ih x_t
     s.push_back({3 * h, batch, h, false, false, steps});   // W_hh h_t
     s.push_back({h, batch, 3 * h, true, false, steps});    // dh += W_hh^T dg_h
@@ -100,8 +100,8 @@ std::vector<GemmShape> TrainingGemms(const EdsConfig& c, int steps, int batch) {
     s.push_back({3 * h, in, tb, false, true, 1});          // dW_ih
     s.push_back({in, tb, 3 * h, true, false, 1});          // dX
   }
-  linear(h, c.head_hidden);
-  linear(c.head_hidden, c.num_points());
+  linear(h, c.reconstructor.head_hidden);
+  linear(c.reconstructor.head_hidden, c.num_points());
   return s;
 }
 
@@ -211,9 +211,9 @@ EdsBenchmarkResult RunEdsBenchmark(const EdsBenchmarkConfig& config) {
   result.train_samples_per_s = b / train.cpu_ms * 1e3;
   result.train_flops_per_sequence = 6.0 * result.reconstructor_macs_per_frame * steps;
   const double recomputed_macs =
-      static_cast<double>(c.fusion_input_dim()) * c.fusion_dim +
-      static_cast<double>(c.gru_hidden) * c.head_hidden +
-      static_cast<double>(c.head_hidden) * c.num_points();
+      static_cast<double>(c.fusion_input_dim()) * c.reconstructor.fusion_dim +
+      static_cast<double>(c.reconstructor.gru_hidden) * c.reconstructor.head_hidden +
+      static_cast<double>(c.reconstructor.head_hidden) * c.num_points();
   result.executed_train_flops_per_sequence =
       result.train_flops_per_sequence + 2.0 * recomputed_macs * steps;
   result.gflops = result.train_flops_per_sequence * b / train.cpu_ms * 1e-6;

@@ -1,6 +1,6 @@
 #include "perception/eds/eds_config.h"
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "policy/nn/activation.h"
 
 namespace hmloco::eds {
@@ -109,13 +109,16 @@ void EdsConfig::Validate() const {
   if (!(height_scale > 0.0)) {
     throw ConfigError("eds.height_scale", "must be positive, got " + std::to_string(height_scale));
   }
-  if (fusion_dim <= 0 || gru_hidden <= 0 || gru_layers <= 0 || head_hidden <= 0) {
-    throw ConfigError("eds.gru_hidden",
-                      "fusion_dim, gru_hidden, gru_layers and head_hidden "
-                      "must be positive");
-  }
+  reconstructor.Validate("eds");
+}
+
+void ReconstructorConfig::Validate(const std::string& path) const {
+  if (fusion_dim < 1) throw ConfigError(path + ".fusion_dim", "must be >= 1");
+  if (gru_hidden < 1) throw ConfigError(path + ".gru_hidden", "must be >= 1");
+  if (gru_layers < 1) throw ConfigError(path + ".gru_layers", "must be >= 1");
+  if (head_hidden < 1) throw ConfigError(path + ".head_hidden", "must be >= 1");
   if (!nn::IsActivationName(head_activation) || head_activation == "identity") {
-    throw ConfigError("eds.head_activation", "unknown activation '" + head_activation + "'");
+    throw ConfigError(path + ".head_activation", "unknown activation '" + head_activation + "'");
   }
 }
 

@@ -52,6 +52,17 @@ ModalityConfig DefaultDepthConfig();
 // 40 x 276 range image in metres (0.2..3.0), circular along the width; 2 channels with the mask.
 ModalityConfig DefaultLidarConfig(bool with_mask = false);
 
+// The recurrent reconstructor behind the encoders (YAML eds.model.*, stored in the model file):
+// fusion Linear + LayerNorm, stacked GRUs, a 2-layer head.
+struct ReconstructorConfig {
+  int fusion_dim = 256;  // Linear + LayerNorm width
+  int gru_hidden = 256;
+  int gru_layers = 2;
+  int head_hidden = 256;  // the first of the 2 FC layers
+  std::string head_activation = "elu";
+  void Validate(const std::string& path) const;  // ConfigError("<path>.<field>")
+};
+
 struct EdsConfig {
   bool use_depth = true;
   bool use_lidar = true;
@@ -66,11 +77,7 @@ struct EdsConfig {
   // The network predicts (h - height_offset) / height_scale; outputs are in metres.
   double height_offset = 0.0;
   double height_scale = 1.0;
-  int fusion_dim = 256;  // Linear + LayerNorm width
-  int gru_hidden = 256;
-  int gru_layers = 2;
-  int head_hidden = 256;  // the first of the 2 FC layers
-  std::string head_activation = "elu";
+  ReconstructorConfig reconstructor;
 
   int num_points() const { return grid_nx * grid_ny; }
   int latent_total() const;  // sum of the used modalities' latent_dim

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "policy/nn/hdf5_error.h"
 #include "policy/nn/hdf5_io.h"
 

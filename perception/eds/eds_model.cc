@@ -3,7 +3,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/eds_io.h"
 #include "perception/eds/image_preprocess.h"
@@ -48,11 +48,11 @@ EdsModel::EdsModel(const EdsConfig& config, uint64_t seed) : config_(config) {
   std::mt19937_64 rng(seed);
   if (config.use_depth) depth_encoder_ = std::make_unique<ConvEncoder>(config.depth, rng);
   if (config.use_lidar) lidar_encoder_ = std::make_unique<ConvEncoder>(config.lidar, rng);
-  fusion_linear_ = std::make_unique<nn::Linear>(config.fusion_input_dim(), config.fusion_dim, rng);
-  fusion_norm_ = std::make_unique<nn::LayerNorm>(config.fusion_dim);
-  gru_ = std::make_unique<nn::Gru>(config.fusion_dim, config.gru_hidden, config.gru_layers, rng);
-  head_ = std::make_unique<nn::Mlp>(config.gru_hidden, std::vector<int>{config.head_hidden},
-                                    config.num_points(), config.head_activation, rng);
+  fusion_linear_ = std::make_unique<nn::Linear>(config.fusion_input_dim(), config.reconstructor.fusion_dim, rng);
+  fusion_norm_ = std::make_unique<nn::LayerNorm>(config.reconstructor.fusion_dim);
+  gru_ = std::make_unique<nn::Gru>(config.reconstructor.fusion_dim, config.reconstructor.gru_hidden, config.reconstructor.gru_layers, rng);
+  head_ = std::make_unique<nn::Mlp>(config.reconstructor.gru_hidden, std::vector<int>{config.reconstructor.head_hidden},
+                                    config.num_points(), config.reconstructor.head_activation, rng);
   state_mean_.setZero(config.state_dim);
   state_inv_std_.setOnes(config.state_dim);
   for (int i = 0; i < config.state_dim; ++i) {
@@ -205,12 +205,12 @@ double EdsModel::EncoderMacsPerFrame() const {
 }
 
 double EdsModel::ReconstructorMacsPerFrame() const {
-  const double h = config_.gru_hidden;
-  double macs = static_cast<double>(config_.fusion_input_dim()) * config_.fusion_dim;
-  for (int l = 0; l < config_.gru_layers; ++l) {
-    macs += 3 * h * ((l == 0 ? config_.fusion_dim : h) + h);
+  const double h = config_.reconstructor.gru_hidden;
+  double macs = static_cast<double>(config_.fusion_input_dim()) * config_.reconstructor.fusion_dim;
+  for (int l = 0; l < config_.reconstructor.gru_layers; ++l) {
+    macs += 3 * h * ((l == 0 ? config_.reconstructor.fusion_dim : h) + h);
   }
-  macs += h * config_.head_hidden + static_cast<double>(config_.head_hidden) * num_points();
+  macs += h * config_.reconstructor.head_hidden + static_cast<double>(config_.reconstructor.head_hidden) * num_points();
   return macs;
 }
 
@@ -242,11 +242,11 @@ void EdsModel::Save(const std::string& file) {
     nn::WriteIntAttribute(h5, "grid_ny", config_.grid_ny);
     nn::WriteDoubleAttribute(h5, "height_offset", config_.height_offset);
     nn::WriteDoubleAttribute(h5, "height_scale", config_.height_scale);
-    nn::WriteIntAttribute(h5, "fusion_dim", config_.fusion_dim);
-    nn::WriteIntAttribute(h5, "gru_hidden", config_.gru_hidden);
-    nn::WriteIntAttribute(h5, "gru_layers", config_.gru_layers);
-    nn::WriteIntAttribute(h5, "head_hidden", config_.head_hidden);
-    nn::WriteStringAttribute(h5, "head_activation", config_.head_activation);
+    nn::WriteIntAttribute(h5, "fusion_dim", config_.reconstructor.fusion_dim);
+    nn::WriteIntAttribute(h5, "gru_hidden", config_.reconstructor.gru_hidden);
+    nn::WriteIntAttribute(h5, "gru_layers", config_.reconstructor.gru_layers);
+    nn::WriteIntAttribute(h5, "head_hidden", config_.reconstructor.head_hidden);
+    nn::WriteStringAttribute(h5, "head_activation", config_.reconstructor.head_activation);
     H5::Group root = h5.openGroup("/");
     nn::WriteVector(root, "state_mean", state_mean_);
     nn::WriteVector(root, "state_std", state_inv_std_.cwiseInverse());
@@ -283,11 +283,11 @@ std::unique_ptr<EdsModel> EdsModel::Load(const std::string& file) {
     c.grid_ny = static_cast<int>(nn::ReadIntAttribute(h5, "grid_ny", file));
     c.height_offset = nn::ReadDoubleAttribute(h5, "height_offset", file);
     c.height_scale = nn::ReadDoubleAttribute(h5, "height_scale", file);
-    c.fusion_dim = static_cast<int>(nn::ReadIntAttribute(h5, "fusion_dim", file));
-    c.gru_hidden = static_cast<int>(nn::ReadIntAttribute(h5, "gru_hidden", file));
-    c.gru_layers = static_cast<int>(nn::ReadIntAttribute(h5, "gru_layers", file));
-    c.head_hidden = static_cast<int>(nn::ReadIntAttribute(h5, "head_hidden", file));
-    c.head_activation = nn::ReadStringAttribute(h5, "head_activation", file);
+    c.reconstructor.fusion_dim = static_cast<int>(nn::ReadIntAttribute(h5, "fusion_dim", file));
+    c.reconstructor.gru_hidden = static_cast<int>(nn::ReadIntAttribute(h5, "gru_hidden", file));
+    c.reconstructor.gru_layers = static_cast<int>(nn::ReadIntAttribute(h5, "gru_layers", file));
+    c.reconstructor.head_hidden = static_cast<int>(nn::ReadIntAttribute(h5, "head_hidden", file));
+    c.reconstructor.head_activation = nn::ReadStringAttribute(h5, "head_activation", file);
     const H5::Group root = h5.openGroup("/");
     for (const char* name :
          {"state_mean", "state_std", "fusion_linear", "fusion_norm", "gru", "head"}) {

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "policy/nn/hdf5_attributes.h"
 #include "policy/nn/module.h"
 #include "policy/nn/tensor.h"
 
@@ -72,19 +73,14 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> ReadVector(const H5::Group& group, const std
 void ReadMatrixInto(const H5::Group& group, const std::string& name, const std::string& source,
                     Matrix* dst);
 
-// Scalar attributes on a group, dataset or file. Writing replaces an attribute of that name.
-// Strings are variable-length UTF-8 (h5py returns str), so long texts such as a resolved
-// config fit.
-bool HasAttribute(const H5::H5Object& object, const std::string& name);
-void WriteStringAttribute(H5::H5Object& object, const std::string& name, const std::string& value);
-void WriteDoubleAttribute(H5::H5Object& object, const std::string& name, double value);
-void WriteIntAttribute(H5::H5Object& object, const std::string& name, int64_t value);
-std::string ReadStringAttribute(const H5::H5Object& object, const std::string& name,
-                                const std::string& source);
-double ReadDoubleAttribute(const H5::H5Object& object, const std::string& name,
-                           const std::string& source);
-int64_t ReadIntAttribute(const H5::H5Object& object, const std::string& name,
-                         const std::string& source);
+// The scalar attribute helpers (policy/nn/hdf5_attributes.h), also under this namespace.
+using ::hmloco::HasAttribute;
+using ::hmloco::ReadDoubleAttribute;
+using ::hmloco::ReadIntAttribute;
+using ::hmloco::ReadStringAttribute;
+using ::hmloco::WriteDoubleAttribute;
+using ::hmloco::WriteIntAttribute;
+using ::hmloco::WriteStringAttribute;
 
 // Opens group `name` under parent, creating it when absent.
 H5::Group OpenOrCreateGroup(H5::Group& parent, const std::string& name);

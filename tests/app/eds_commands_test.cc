@@ -66,8 +66,8 @@ TEST(EdsTrainConfig, DefaultFileLoadsWithTheDocumentedValues) {
   EXPECT_EQ(s.autoencoder.depth.latent_dim, 256);
   EXPECT_EQ(s.autoencoder.depth.conv_channels, (std::vector<int>{16, 32, 32, 32}));
   EXPECT_EQ(s.eds.seq_len, 32);
-  EXPECT_EQ(s.eds.gru_hidden, 256);
-  EXPECT_EQ(s.eds.gru_layers, 2);
+  EXPECT_EQ(s.eds.reconstructor.gru_hidden, 256);
+  EXPECT_EQ(s.eds.reconstructor.gru_layers, 2);
   EXPECT_FALSE(s.eds.finetune_encoders);
   EXPECT_DOUBLE_EQ(s.eds.loss.edge_weight, 0.0);
   const EdsTrainSettings o =
@@ -151,7 +151,7 @@ TEST(EdsCommands, PretrainAndTrainEndToEndThroughTheCli) {
       eds::EdsModel::Load((dir / "eds" / "eds_model.h5").string());
   EXPECT_TRUE(model->config().use_depth);
   EXPECT_FALSE(model->config().use_lidar);
-  EXPECT_EQ(model->config().gru_hidden, 16);
+  EXPECT_EQ(model->config().reconstructor.gru_hidden, 16);
   EXPECT_EQ(model->config().grid_nx, 5);
 
   // Errors: rc 1 with the reason on the log, and no run directory.

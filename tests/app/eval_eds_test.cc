@@ -101,10 +101,10 @@ EdsConfig TinyConfig(const DatasetLayout& l) {
              .input_scale = 1.0, .conv_channels = {2, 3, 3, 4}, .latent_dim = 5};
   c.grid_nx = l.grid_nx;
   c.grid_ny = l.grid_ny;
-  c.fusion_dim = 8;
-  c.gru_hidden = 7;
-  c.gru_layers = 2;
-  c.head_hidden = 9;
+  c.reconstructor.fusion_dim = 8;
+  c.reconstructor.gru_hidden = 7;
+  c.reconstructor.gru_layers = 2;
+  c.reconstructor.head_hidden = 9;
   c.height_scale = 0.1;
   return c;
 }

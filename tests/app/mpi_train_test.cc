@@ -236,7 +236,7 @@ TEST_F(MpiTrainTest, TrainEdsRunsAsTwoRanksAndRefusesABatchThatDoesNotSplit) {
       << ok.log;
   const std::string metrics = ReadAll((dir_ / "eds/metrics.csv").string());
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 3) << metrics;  // header + 2 epochs
-  EXPECT_EQ(eds::EdsModel::Load((dir_ / "eds/eds_model.h5").string())->config().gru_hidden, 16);
+  EXPECT_EQ(eds::EdsModel::Load((dir_ / "eds/eds_model.h5").string())->config().reconstructor.gru_hidden, 16);
 
   const Outcome odd = RunJob(train_eds("odd", 3), dir_ / "odd.log");
   EXPECT_NE(odd.status, 0);

@@ -20,7 +20,7 @@
 #include "perception/dataset/dataset_recorder.h"
 #include "perception/dataset/dataset_split.h"
 #include "perception/dataset/dataset_writer.h"
-#include "perception/dataset/hdf5_attributes.h"
+#include "policy/nn/hdf5_attributes.h"
 #include "perception/dataset/motion_driver.h"
 #include "perception/dataset/scripted_walk.h"
 #include "perception/dataset/state_features.h"

@@ -32,10 +32,10 @@ EdsConfig TinyConfig() {
              .latent_dim = 5};
   c.grid_nx = 4;
   c.grid_ny = 3;
-  c.fusion_dim = 8;
-  c.gru_hidden = 7;
-  c.gru_layers = 2;
-  c.head_hidden = 9;
+  c.reconstructor.fusion_dim = 8;
+  c.reconstructor.gru_hidden = 7;
+  c.reconstructor.gru_layers = 2;
+  c.reconstructor.head_hidden = 9;
   return c;
 }
 

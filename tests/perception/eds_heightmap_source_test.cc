@@ -85,10 +85,10 @@ EdsConfig TinyEdsConfig(const SensorsConfig& s, int nx = 5, int ny = 3) {
   c.grid_ny = ny;
   c.height_offset = 0.02;
   c.height_scale = 0.1;
-  c.fusion_dim = 8;
-  c.gru_hidden = 6;
-  c.gru_layers = 2;
-  c.head_hidden = 7;
+  c.reconstructor.fusion_dim = 8;
+  c.reconstructor.gru_hidden = 6;
+  c.reconstructor.gru_layers = 2;
+  c.reconstructor.head_hidden = 7;
   return c;
 }
 
@@ -355,7 +355,7 @@ TEST_F(EdsSourceTest, RandomModelOfTheDefaultArchitectureStepsWithoutAFile) {
   config.heightmap.eds_model = kRandomEdsModel;
   VecEnv env(config);
   ASSERT_NE(g_source, nullptr);
-  EXPECT_EQ(g_source->inference().config().gru_hidden, EdsConfig().gru_hidden);
+  EXPECT_EQ(g_source->inference().config().reconstructor.gru_hidden, EdsConfig().reconstructor.gru_hidden);
   EXPECT_EQ(g_source->inference().config().depth.raw_width, settings_.sensors.depth.width);
   env.Reset();
   Rng rng(3);

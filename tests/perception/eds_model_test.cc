@@ -70,10 +70,10 @@ EdsConfig TinyConfig() {
   c.lidar = TinyLidar();
   c.grid_nx = 4;
   c.grid_ny = 3;
-  c.fusion_dim = 8;
-  c.gru_hidden = 7;
-  c.gru_layers = 2;
-  c.head_hidden = 9;
+  c.reconstructor.fusion_dim = 8;
+  c.reconstructor.gru_hidden = 7;
+  c.reconstructor.gru_layers = 2;
+  c.reconstructor.head_hidden = 9;
   c.height_offset = 0.05;
   c.height_scale = 0.2;
   c.state_mean.assign(15, 0.1);

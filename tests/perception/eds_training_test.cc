@@ -112,9 +112,9 @@ EdsTrainConfig TinyEdsConfig(int epochs) {
   c.optim.lr = 3e-3;
   c.optim.threads = 1;
   c.seq_len = 4;
-  c.fusion_dim = 16;
-  c.gru_hidden = 16;
-  c.head_hidden = 16;
+  c.reconstructor.fusion_dim = 16;
+  c.reconstructor.gru_hidden = 16;
+  c.reconstructor.head_hidden = 16;
   c.samples_per_epoch = 160;  // 40 windows, 10 steps
   return c;
 }

@@ -4,7 +4,7 @@
 #include <limits>
 #include <numeric>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "perception/eds/image_preprocess.h"
 #include "perception/eds/training/image_corruption.h"
 #include "perception/eds/training/train_clock.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "perception/dataset/state_features.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/image_preprocess.h"
@@ -104,11 +104,7 @@ EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
   cfg.height_scale = std::max(1e-3, std::sqrt((h - cfg.height_offset).square().mean()));
   cfg.grid_nx = layout.grid_nx;
   cfg.grid_ny = layout.grid_ny;
-  cfg.fusion_dim = config_.fusion_dim;
-  cfg.gru_hidden = config_.gru_hidden;
-  cfg.gru_layers = config_.gru_layers;
-  cfg.head_hidden = config_.head_hidden;
-  cfg.head_activation = config_.head_activation;
+  cfg.reconstructor = config_.reconstructor;
   model_ = std::make_unique<EdsModel>(cfg, config_.optim.seed);
   if (cfg.use_depth && !inputs.depth_autoencoder.empty()) {
     model_->LoadEncoderFromAutoencoder(inputs.depth_autoencoder);

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "envs/env_config.h"
+#include "envs/config_error.h"
 #include "policy/nn/activation.h"
 
 namespace hmloco::eds {
@@ -90,14 +90,7 @@ void EdsTrainConfig::Validate(const std::string& path) const {
     throw ConfigError(path + ".loss.edge_weight",
                       "must be >= 0, got " + std::to_string(loss.edge_weight));
   }
-  if (fusion_dim < 1) throw ConfigError(path + ".model.fusion_dim", "must be >= 1");
-  if (gru_hidden < 1) throw ConfigError(path + ".model.gru_hidden", "must be >= 1");
-  if (gru_layers < 1) throw ConfigError(path + ".model.gru_layers", "must be >= 1");
-  if (head_hidden < 1) throw ConfigError(path + ".model.head_hidden", "must be >= 1");
-  if (!nn::IsActivationName(head_activation) || head_activation == "identity") {
-    throw ConfigError(path + ".model.head_activation",
-                      "unknown activation '" + head_activation + "'");
-  }
+  reconstructor.Validate(path + ".model");
 }
 
 }  // namespace hmloco::eds

@@ -75,12 +75,7 @@ struct EdsTrainConfig {
   bool finetune_encoders = false;
   int encode_chunk = 256;  // frames per Encode call when caching latents
   EdsLossConfig loss;
-  // Reconstructor architecture (eds_config.h), YAML eds.model.*.
-  int fusion_dim = 256;
-  int gru_hidden = 256;
-  int gru_layers = 2;
-  int head_hidden = 256;
-  std::string head_activation = "elu";
+  ReconstructorConfig reconstructor;  // YAML eds.model.*, copied into the model's EdsConfig
   void Validate(const std::string& path) const;
 };
 
