@@ -4,12 +4,16 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <initializer_list>
 #include <variant>
+
+#include <mujoco/mujoco.h>
 
 namespace hmloco::app {
 namespace {
 
 void AddGroup(const std::string& group, const ObservationGroupConfig& config,
+              const std::vector<ObservationTermSpec>& terms,
               const std::vector<ObservationSlice>& slices, int dim,
               rl::CheckpointContract* contract) {
   const std::string prefix = "obs." + group + ".";
@@ -26,19 +30,54 @@ void AddGroup(const std::string& group, const ObservationGroupConfig& config,
   contract->SetStrings(prefix + "slice_names", names);
   contract->SetVector(prefix + "slice_offsets", offsets);
   contract->SetVector(prefix + "slice_sizes", sizes);
-  // Per configured term (value = clip(raw + U(-noise, noise), -clip, clip) * scale).
-  std::vector<std::string> terms;
+  // Per term the group kept (value = clip(raw + U(-noise, noise), -clip, clip) * scale), with
+  // what `raw` is.
+  std::vector<std::string> term_names, definitions;
   std::vector<double> scale, noise, clip;
-  for (const ObservationTermConfig& t : config.terms) {
-    terms.push_back(t.name);
-    scale.push_back(t.scale);
-    noise.push_back(t.noise);
-    clip.push_back(t.clip);
+  for (const ObservationTermSpec& t : terms) {
+    term_names.push_back(t.config.name);
+    definitions.push_back(t.definition);
+    scale.push_back(t.config.scale);
+    noise.push_back(t.config.noise);
+    clip.push_back(t.config.clip);
   }
-  contract->SetStrings(prefix + "terms", terms);
+  contract->SetStrings(prefix + "terms", term_names);
+  contract->SetStrings(prefix + "term_definitions", definitions);
   contract->SetVector(prefix + "term_scale", scale);
   contract->SetVector(prefix + "term_noise", noise);
   contract->SetVector(prefix + "term_clip", clip);
+  contract->SetString(prefix + "term_formula",
+                      "value = clip(raw + U(-term_noise, term_noise) if noise_enabled, -term_clip, "
+                      "term_clip) * term_scale");
+}
+
+const char* Name(const char* const* names, int count, int value) {
+  return value >= 0 && value < count ? names[value] : "unknown";
+}
+
+// The physics settings a controller in another simulator has to reproduce: solver, contact model
+// and the terrain geom's contact parameters (the robot's own are in its MJCF).
+void AddScene(const mjModel* m, rl::CheckpointContract* c) {
+  static const char* const kSolvers[] = {"pgs", "cg", "newton"};
+  static const char* const kCones[] = {"pyramidal", "elliptic"};
+  static const char* const kIntegrators[] = {"euler", "rk4", "implicit"};
+  c->SetString("scene.solver", Name(kSolvers, 3, m->opt.solver));
+  c->SetDouble("scene.iterations", m->opt.iterations);
+  c->SetString("scene.cone", Name(kCones, 2, m->opt.cone));
+  c->SetString("scene.integrator", Name(kIntegrators, 3, m->opt.integrator));
+  c->SetVector("scene.gravity", {m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]});
+  const int terrain = mj_name2id(m, mjOBJ_GEOM, "terrain");
+  if (terrain < 0) return;
+  c->SetString("scene.terrain_geom", m->geom_type[terrain] == mjGEOM_PLANE ? "plane" : "hfield");
+  c->SetVector("scene.terrain_friction", {m->geom_friction[3 * terrain],
+                                          m->geom_friction[3 * terrain + 1],
+                                          m->geom_friction[3 * terrain + 2]});
+  c->SetDouble("scene.terrain_condim", m->geom_condim[terrain]);
+  c->SetVector("scene.terrain_solref", {m->geom_solref[mjNREF * terrain],
+                                        m->geom_solref[mjNREF * terrain + 1]});
+  std::vector<double> solimp(m->geom_solimp + mjNIMP * terrain,
+                             m->geom_solimp + mjNIMP * (terrain + 1));
+  c->SetVector("scene.terrain_solimp", solimp);
 }
 
 }  // namespace
@@ -57,8 +96,21 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
   c.SetVector("default_joint_pos", default_pos);
   c.SetVector("kp", kp);
   c.SetVector("kd", kd);
-  c.SetString("action", "target = default_joint_pos + action_scale * action (PD, torque-clipped)");
+  c.SetVector("torque_limit", spec.torque_limits);
+  c.SetString("action",
+              "target = default_joint_pos + action_scale * action, the action used unclipped and "
+              "unsquashed (the Gaussian's mean when deployed)");
+  c.SetString("control_law",
+              "torque = clip(kp (target - q) - kd qdot, -torque_limit, torque_limit), recomputed "
+              "every physics step with the target held for decimation steps");
   c.SetDouble("action_scale", config.robot.action_scale);
+  c.SetString("robot.mjcf", config.robot.mjcf);
+  c.SetString("robot.base_body", config.robot.base_body);
+  c.SetString("model_checksum", spec.model_checksum);
+  c.SetString("model_checksum_covers",
+              "RobotModelChecksum: FNV-1a 64 of the robot bodies' pose, mass and inertia, joints' "
+              "type, axis and range, dofs' damping, armature and friction loss, actuators' range "
+              "and gear, collision geoms' type, size, pose and friction (as float32)");
   c.SetDouble("physics_dt", spec.physics_dt);
   c.SetDouble("decimation", spec.decimation);
   c.SetDouble("control_hz", 1.0 / spec.step_dt);
@@ -66,8 +118,26 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
   c.SetString("gait_phase",
               "obs gait_phase = [sin, cos](2 pi phase), phase = episode time / gait_period_s mod 1, "
               "0 at reset");
-  AddGroup("policy", config.policy_obs, spec.policy_slices, spec.policy_obs_dim, &c);
-  AddGroup("critic", config.critic_obs, spec.critic_slices, spec.critic_obs_dim, &c);
+  AddGroup("policy", config.policy_obs, spec.policy_terms, spec.policy_slices,
+           spec.policy_obs_dim, &c);
+  AddGroup("critic", config.critic_obs, spec.critic_terms, spec.critic_slices,
+           spec.critic_obs_dim, &c);
+  AddScene(env.model(), &c);
+  const CommandConfig& cmd = config.commands;
+  c.SetVector("commands.vx_range", {cmd.vx_min, cmd.vx_max});
+  c.SetVector("commands.vy_range", {cmd.vy_min, cmd.vy_max});
+  c.SetVector("commands.wz_range", {cmd.wz_min, cmd.wz_max});
+  c.SetDouble("commands.resample_s", cmd.resample_s);
+  c.SetDouble("episode_length_s", config.episode_length_s);
+  c.SetDouble("reset.spawn_height", config.robot.spawn_height);
+  c.SetString("reset.state",
+              "mj_resetData, then the base at reset.spawn_height above the terrain with a yaw "
+              "uniform in [-pi, pi], joints at default_joint_pos, all velocities zero, "
+              "last_action zero, the gait phase 0");
+  const TerminationConfig& end = config.terminations;
+  c.SetStrings("terminations.illegal_contact_bodies", end.illegal_contact_bodies);
+  c.SetDouble("terminations.min_base_height", end.min_base_height);
+  c.SetDouble("terminations.max_tilt", end.max_tilt);
   const HeightmapGrid& g = spec.heightmap_grid;
   c.SetDouble("heightmap.enabled", spec.heightmap_enabled ? 1.0 : 0.0);
   c.SetString("heightmap.source", spec.heightmap_source);
@@ -118,17 +188,13 @@ bool Equal(const rl::CheckpointContract::Value& a, const rl::CheckpointContract:
 
 }  // namespace
 
-std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy,
-                                            const rl::CheckpointContract& env) {
-  static const char* const kInterface[] = {
-      "joint_names",          "default_joint_pos",        "action_scale",
-      "kp",                   "kd",                       "physics_dt",
-      "decimation",           "gait_period_s",            "obs.policy.slice_names",
-      "obs.policy.slice_sizes", "obs.policy.history",     "obs.policy.terms",
-      "obs.policy.term_scale", "obs.policy.term_clip",    "heightmap.grid_nx_ny",
-      "heightmap.resolution", "heightmap.offset_x",       "heightmap.base_offset"};
+namespace {
+
+std::vector<std::string> Mismatches(const rl::CheckpointContract& policy,
+                                    const rl::CheckpointContract& env,
+                                    std::initializer_list<const char*> keys) {
   std::vector<std::string> mismatches;
-  for (const char* key : kInterface) {
+  for (const char* key : keys) {
     const auto a = policy.values().find(key), b = env.values().find(key);
     if (a == policy.values().end() || b == env.values().end()) continue;
     if (!Equal(a->second, b->second)) {
@@ -137,6 +203,26 @@ std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy
     }
   }
   return mismatches;
+}
+
+}  // namespace
+
+std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy,
+                                            const rl::CheckpointContract& env) {
+  return Mismatches(policy, env,
+                    {"joint_names", "default_joint_pos", "action_scale", "kp", "kd",
+                     "torque_limit", "physics_dt", "decimation", "gait_period_s",
+                     "model_checksum", "obs.policy.slice_names", "obs.policy.slice_sizes",
+                     "obs.policy.history", "obs.policy.terms", "obs.policy.term_scale",
+                     "obs.policy.term_clip", "heightmap.grid_nx_ny", "heightmap.resolution",
+                     "heightmap.offset_x", "heightmap.base_offset"});
+}
+
+std::vector<std::string> ActionMismatches(const rl::CheckpointContract& policy,
+                                          const rl::CheckpointContract& env) {
+  return Mismatches(policy, env,
+                    {"joint_names", "default_joint_pos", "action_scale", "physics_dt",
+                     "decimation", "gait_period_s", "model_checksum"});
 }
 
 void RequirePolicyFitsEnv(const ActorCritic& policy, const rl::CheckpointContract& contract,

@@ -25,6 +25,9 @@ struct EnvSpec {
   std::vector<std::string> joint_names;  // action order
   int policy_obs_dim = 0, critic_obs_dim = 0;
   std::vector<ObservationSlice> policy_slices, critic_slices;
+  std::vector<ObservationTermSpec> policy_terms, critic_terms;  // as the groups kept them
+  std::vector<double> torque_limits;  // N m per joint (the actuators' ctrlrange), action order
+  std::string model_checksum;         // RobotModelChecksum of the built model
   bool heightmap_enabled = false;
   std::string heightmap_source;
   HeightmapGrid heightmap_grid;

@@ -1,5 +1,6 @@
 #include "envs/vec_env.h"
 
+#include "envs/model_checksum.h"
 #include "envs/sphere_heightfield_collision.h"
 
 #include <omp.h>
@@ -38,11 +39,6 @@ bool GroupUses(const ObservationGroupConfig& group, const std::string& term) {
   }
   return false;
 }
-
-// Indexed by EpisodeEnd - 1.
-constexpr const char* kEndNames[] = {"end/time_out", "end/off_terrain", "end/illegal_contact",
-                                     "end/base_height", "end/tilt",        "end/unstable"};
-static_assert(std::size(kEndNames) == static_cast<size_t>(EpisodeEnd::kUnstable));
 
 }  // namespace
 
@@ -124,13 +120,15 @@ VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   rewards_buf_.setZero(n);
   dones_.setZero(n);
   time_outs_.setZero(n);
-  cos_max_tilt_ = std::cos(config.terminations.max_tilt);
+  terminations_ = TerminationTerms(config.terminations);
 
   for (const std::string& name : rewards_->names()) episode_stats_.names.push_back("reward/" + name);
-  episode_stats_.names.push_back("error/lin_vel");
-  episode_stats_.names.push_back("error/ang_vel");
-  for (const char* name : kEndNames) episode_stats_.names.push_back(name);
+  episode_stats_.names.push_back(kLinVelErrorStat);
+  episode_stats_.names.push_back(kAngVelErrorStat);
+  for (const TerminationTerm& t : terminations_) episode_stats_.names.push_back("end/" + t.name);
   episode_stats_.sums.assign(episode_stats_.names.size(), 0.0);
+  stat_slots_ = {episode_stats_.Index(kLinVelErrorStat), episode_stats_.Index(kAngVelErrorStat),
+                 episode_stats_.Index("end/" + terminations_.front().name)};
 
   // The spec.
   spec_.num_envs = n;
@@ -140,6 +138,11 @@ VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   spec_.critic_obs_dim = critic_group_->dim();
   spec_.policy_slices = policy_group_->slices();
   spec_.critic_slices = critic_group_->slices();
+  spec_.policy_terms = policy_group_->term_specs();
+  spec_.critic_terms = critic_group_->term_specs();
+  spec_.torque_limits.assign(pd_->torque_limit().data(),
+                             pd_->torque_limit().data() + pd_->torque_limit().size());
+  spec_.model_checksum = RobotModelChecksum(model_.get());
   spec_.heightmap_enabled = policy_heightmap;
   spec_.heightmap_source = policy_heightmap ? config.heightmap.source : "";
   spec_.reward_names = rewards_->names();
@@ -261,18 +264,12 @@ void VecEnv::Reset() {
   ComputeObservations();
 }
 
-EpisodeEnd VecEnv::CheckTermination(int env, bool unstable) const {
-  const RobotState& s = states_[env];
-  if (unstable) return EpisodeEnd::kUnstable;
-  if (s.illegal_contact) return EpisodeEnd::kIllegalContact;
-  if (s.base_height < config_.terminations.min_base_height) return EpisodeEnd::kBaseHeight;
-  if (-s.projected_gravity_b.z() < cos_max_tilt_) return EpisodeEnd::kTilt;
-  if (s.episode_step >= spec_.max_episode_steps) return EpisodeEnd::kTimeOut;
-  int level = 0, column = 0;
-  if (!terrain_->TileAt(s.base_pos_w.x(), s.base_pos_w.y(), &level, &column)) {
-    return EpisodeEnd::kOffTerrain;
+int VecEnv::CheckTermination(int env, bool unstable) const {
+  const TerminationInput input{&states_[env], terrain_.get(), unstable, spec_.max_episode_steps};
+  for (size_t i = 0; i < terminations_.size(); ++i) {
+    if (terminations_[i].fires(input)) return static_cast<int>(i);
   }
-  return EpisodeEnd::kNone;
+  return kRunning;
 }
 
 void VecEnv::StepEnv(int env, const float* action) {
@@ -298,8 +295,9 @@ void VecEnv::StepEnv(int env, const float* action) {
   updater_->Update(d, *terrain_, spec_.step_dt, &s);
   ++s.episode_step;
   s.gait_phase = std::fmod(s.episode_step * spec_.step_dt / config_.commands.gait_period_s, 1.0);
-  const EpisodeEnd end = CheckTermination(env, unstable);
-  s.terminated = end != EpisodeEnd::kNone && !IsTruncation(end);
+  const int end = CheckTermination(env, unstable);
+  const bool truncated = end != kRunning && terminations_[end].truncation;
+  s.terminated = end != kRunning && !truncated;
   const auto t2 = Clock::now();
 
   // An unstable step's state is meaningless (MuJoCo may have reset it): it earns nothing.
@@ -311,10 +309,10 @@ void VecEnv::StepEnv(int env, const float* action) {
   slot.ang_err_sum += std::abs(c.wz - s.base_ang_vel_b.z());
   const auto t3 = Clock::now();
 
-  dones_[env] = end != EpisodeEnd::kNone ? 1.0f : 0.0f;
-  time_outs_[env] = IsTruncation(end) ? 1.0f : 0.0f;
+  dones_[env] = end != kRunning ? 1.0f : 0.0f;
+  time_outs_[env] = truncated ? 1.0f : 0.0f;
   slot.ended = end;
-  if (end != EpisodeEnd::kNone) {
+  if (end != kRunning) {
     slot.unstable += unstable ? 1 : 0;
     slot.ended_return = slot.episode_return;
     slot.ended_length_s = s.episode_step * spec_.step_dt;
@@ -343,16 +341,16 @@ void VecEnv::StepEnv(int env, const float* action) {
 void VecEnv::ReduceEpisodeStats() {
   const int num_terms = rewards_->num_terms();
   for (Slot& slot : slots_) {
-    if (slot.ended == EpisodeEnd::kNone) continue;
+    if (slot.ended == kRunning) continue;
     EpisodeStats& e = episode_stats_;
     ++e.episodes;
-    e.terminations += !IsTruncation(slot.ended);
+    e.terminations += !terminations_[slot.ended].truncation;
     e.return_sum += slot.ended_return;
     e.length_s_sum += slot.ended_length_s;
-    for (int t = 0; t < num_terms; ++t) e.sums[t] += slot.ended_term_sums[t];
-    e.sums[num_terms] += slot.ended_lin_err;
-    e.sums[num_terms + 1] += slot.ended_ang_err;
-    e.sums[num_terms + 2 + static_cast<int>(slot.ended) - 1] += 1.0;
+    for (int t = 0; t < num_terms; ++t) e.sums[t] += slot.ended_term_sums[t];  // reward/<term>
+    e.sums[stat_slots_.lin_err] += slot.ended_lin_err;
+    e.sums[stat_slots_.ang_err] += slot.ended_ang_err;
+    e.sums[stat_slots_.first_end + slot.ended] += 1.0;  // end/<term>, terminations_ order
   }
 }
 

@@ -17,29 +17,13 @@
 #include "envs/observations/observation_manager.h"
 #include "envs/pd_controller.h"
 #include "envs/random.h"
+#include "envs/mdp/termination_terms.h"
 #include "envs/rewards/reward_manager.h"
 #include "envs/scene.h"
 #include "envs/terrain/terrain_map.h"
 #include "envs/vec_env_interface.h"
 
 namespace hmloco {
-
-// Why an episode ended. kTimeOut and kOffTerrain are truncations (the value is bootstrapped, not
-// a fall): kOffTerrain ends an episode whose base left the tile grid for the flat border, so a
-// robot that walks off the map (a map one terrain type wide, say) is not counted as falling off
-// its edge (Isaac Lab's terrain_out_of_bounds, also a time-out).
-enum class EpisodeEnd {
-  kNone,
-  kTimeOut,
-  kOffTerrain,
-  kIllegalContact,
-  kBaseHeight,
-  kTilt,
-  kUnstable
-};
-inline bool IsTruncation(EpisodeEnd end) {
-  return end == EpisodeEnd::kTimeOut || end == EpisodeEnd::kOffTerrain;
-}
 
 // Wall-clock seconds spent in each part of Step, summed over calls (worker time, summed over
 // threads, for the parts inside the per-env loop).
@@ -123,8 +107,9 @@ class VecEnv : public VecEnvInterface {
     bool reset_observation = true;
     double episode_return = 0, lin_err_sum = 0, ang_err_sum = 0;
     long unstable = 0;
-    // The episode that ended in this step, reduced into episode_stats_ after the loop.
-    EpisodeEnd ended = EpisodeEnd::kNone;
+    // The episode that ended in this step (its terminations_ index, kRunning if none), reduced
+    // into episode_stats_ after the loop.
+    int ended = kRunning;
     double ended_return = 0, ended_length_s = 0, ended_lin_err = 0, ended_ang_err = 0;
     Eigen::VectorXd ended_term_sums;  // (num_reward_terms)
     std::array<double, 4> part_seconds{};  // physics, state, rewards, resets
@@ -132,7 +117,9 @@ class VecEnv : public VecEnvInterface {
 
   void ResetEnv(int env);
   void StepEnv(int env, const float* action);
-  EpisodeEnd CheckTermination(int env, bool unstable) const;
+  static constexpr int kRunning = -1;
+  // The index in terminations_ of the first term that fires after env's step, or kRunning.
+  int CheckTermination(int env, bool unstable) const;
   void ReduceEpisodeStats();
   void ComputeHeightmaps();
   void ComputeObservations();
@@ -156,7 +143,7 @@ class VecEnv : public VecEnvInterface {
   bool need_ground_truth_ = false;
   std::vector<RobotState> states_;  // (num_envs)
   std::vector<Slot> slots_;         // (num_envs)
-  double cos_max_tilt_ = 0.0;
+  std::vector<TerminationTerm> terminations_;  // in check order (envs/mdp/termination_terms.h)
   int command_resample_steps_ = 1;
 
   Eigen::MatrixXd targets_;            // (action_dim x num_envs) PD targets of this step
@@ -167,6 +154,11 @@ class VecEnv : public VecEnvInterface {
   Eigen::MatrixXf critic_obs_;         // (critic_obs_dim x num_envs)
   Eigen::VectorXf rewards_buf_, dones_, time_outs_;  // (num_envs)
   EpisodeStats episode_stats_;
+  // Where the tracking errors and the first end reason sit in episode_stats_ (the reward terms
+  // come first, in RewardManager order).
+  struct StatSlots {
+    int lin_err = -1, ang_err = -1, first_end = -1;
+  } stat_slots_;
   StepTimings timings_;
 };
 

@@ -8,6 +8,10 @@
 
 namespace hmloco {
 
+// Names of the per-episode tracking errors in EpisodeStats (and metrics.csv).
+inline constexpr char kLinVelErrorStat[] = "error/lin_vel";
+inline constexpr char kAngVelErrorStat[] = "error/ang_vel";
+
 // Statistics of the episodes that ended since the last Clear(), for logging.
 struct EpisodeStats {
   int episodes = 0;
@@ -18,6 +22,13 @@ struct EpisodeStats {
   // each summed over the ended episodes: mean = sums[i] / episodes.
   std::vector<std::string> names;
   std::vector<double> sums;
+  // The slot of `name`, -1 when absent (a consumer finds a quantity by name, never by position).
+  int Index(const std::string& name) const {
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
   void Clear() {
     episodes = terminations = 0;
     return_sum = length_s_sum = 0.0;

@@ -4,6 +4,9 @@
 // the file), so the result runs with eval and render but cannot be resumed. --format onnx writes
 // the actor as an ONNX model instead (policy/onnx/actor_onnx.h), the normalizer in the graph and
 // the policy contract in its metadata_props ("contract.<key>").
+// The contract is written anew from a one-env instance of the checkpoint's own config (after
+// checking that the stored one fits it), so an export made with this code carries every key the
+// current contract has (docs/policy-format.md); --keep-contract copies the stored one instead.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,9 +14,13 @@
 
 #include <cstdio>
 #include <sstream>
+#include <variant>
 
 #include "app/atomic_file.h"
+#include "app/checkpoint_config.h"
 #include "app/commands/command.h"
+#include "app/env_factory.h"
+#include "app/policy_contract.h"
 #include "app/output_guard.h"
 #include "app/version.h"
 #include "policy/onnx/actor_onnx.h"
@@ -53,6 +60,26 @@ void WriteOnnx(const std::string& out, const ActorCritic& policy, const rl::Chec
   WriteTextAtomically(out, onnx::ActorToOnnx(policy, metadata));
 }
 
+// The contract as the current code writes it for the checkpoint's config; the stored contract
+// must fit that env (same observation layout, action scale, timing, grid, model), so refreshing
+// adds keys and never changes what the policy means. Keys only the stored contract has (e.g.
+// init_from) are kept.
+rl::CheckpointContract RefreshedContract(const ActorCritic& policy, const rl::CheckpointInfo& info,
+                                         const std::string& checkpoint) {
+  const AppConfig config = LoadCheckpointConfig(checkpoint, "", {"env.num_envs=1"});
+  const auto env = MakeVecEnv(config);
+  RequirePolicyFitsEnv(policy, info.contract, checkpoint, *env);
+  rl::CheckpointContract contract = info.contract;
+  const rl::CheckpointContract current = MakePolicyContract(*env);
+  for (const auto& [key, value] : current.values()) {
+    if (const auto* v = std::get_if<std::string>(&value)) contract.SetString(key, *v);
+    if (const auto* v = std::get_if<double>(&value)) contract.SetDouble(key, *v);
+    if (const auto* v = std::get_if<std::vector<double>>(&value)) contract.SetVector(key, *v);
+    if (const auto* v = std::get_if<std::vector<std::string>>(&value)) contract.SetStrings(key, *v);
+  }
+  return contract;
+}
+
 }  // namespace
 
 void AddExportPolicyCommand(CLI::App& app) {
@@ -68,10 +95,15 @@ void AddExportPolicyCommand(CLI::App& app) {
                                        "model (normalizer included, contract in its metadata)")
       ->capture_default_str()
       ->check(CLI::IsMember({"h5", "onnx"}));
-  cmd->callback([checkpoint, out, format]() {
+  auto keep_contract = std::make_shared<bool>(false);
+  cmd->add_flag("--keep-contract", *keep_contract,
+                "copy the stored contract as it is instead of writing it anew from the "
+                "checkpoint's config");
+  cmd->callback([checkpoint, out, format, keep_contract]() {
     RequireDistinctFiles({"--out", *out}, {{"--checkpoint", *checkpoint}});
     rl::CheckpointInfo info;
     std::unique_ptr<ActorCritic> policy = rl::LoadPolicy(*checkpoint, &info);
+    if (!*keep_contract) info.contract = RefreshedContract(*policy, info, *checkpoint);
     if (*format == "onnx") {
       WriteOnnx(*out, *policy, info, *checkpoint);
       std::cout << *out << " (ONNX, " << std::filesystem::file_size(*out) << " bytes, iteration "

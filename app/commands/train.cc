@@ -124,6 +124,12 @@ void RunTrain(const TrainOptions& o) {
   if (!o.init_from.empty()) {
     if (!fs::exists(o.init_from)) throw std::runtime_error(o.init_from + ": no such file");
     const std::string target = o.config.config.empty() ? "the train config" : o.config.config;
+    const std::vector<std::string> mismatches =
+        ActionMismatches(rl::ReadCheckpointInfo(o.init_from).contract, contract);
+    if (!mismatches.empty()) {
+      throw std::runtime_error(o.init_from + ": --init-from copies a policy whose actions mean "
+                               "something else in " + target + ": " + mismatches.front());
+    }
     warm_start_summary = rl::InitFromPolicy(o.init_from, contract, target,
                                             &runner.actor_critic(), o.init_zero).Summary();
     contract.SetString("init_from", o.init_from);
@@ -220,13 +226,7 @@ void RunTrain(const TrainOptions& o) {
     rl::SaveRunnerCheckpoint(latest, runner, config_text, CodeVersion(), contract);
     spdlog::info("checkpoint ({}): {} at iteration {}", why, latest, runner.iteration());
   };
-  const int error_index = [&] {
-    const auto& names = env->episode_stats().names;
-    for (size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == "error/lin_vel") return static_cast<int>(i);
-    }
-    return -1;
-  }();
+  const int error_index = env->episode_stats().Index(kLinVelErrorStat);
 
   // Ctrl-C ends the run after the current iteration and saves the checkpoint.
   InterruptScope interrupt;

@@ -5,6 +5,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "envs/vec_env_interface.h"
+
 namespace hmloco::plot {
 namespace {
 
@@ -21,8 +23,8 @@ struct MetricSpec {
 constexpr MetricSpec kMetrics[] = {
     {"mean_reward", "mean reward", "return per episode", true},
     {"mean_episode_length_s", "episode length", "s", true},
-    {"error/lin_vel", "linear velocity error", "m/s", true},
-    {"error/ang_vel", "angular velocity error", "rad/s", true},
+    {kLinVelErrorStat, "linear velocity error", "m/s", true},
+    {kAngVelErrorStat, "angular velocity error", "rad/s", true},
     {"fall_rate", "fall rate", "share of ended episodes", true},
     {"terrain_level", "terrain level (mean over envs)", "level", false},
     {"kl", "KL divergence", "kl", true},

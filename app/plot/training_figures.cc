@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/plot/ticks.h"
+#include "envs/vec_env_interface.h"
 
 namespace hmloco::plot {
 namespace {
@@ -76,7 +77,7 @@ std::vector<Panel> TrainingPanels(const MetricsTable& table) {
       {"episode length", "s", {{"mean_episode_length_s", ""}}},
       {"velocity tracking error",
        "error",
-       {{"error/lin_vel", "lin vel [m/s]"}, {"error/ang_vel", "ang vel [rad/s]"}}},
+       {{kLinVelErrorStat, "lin vel [m/s]"}, {kAngVelErrorStat, "ang vel [rad/s]"}}},
       {"terrain level", "mean level", {{"terrain_level", ""}}},
       {"fall rate", "share of episodes", {{"fall_rate", ""}}},
       {"surrogate loss", "loss", {{"loss/surrogate", ""}}},

@@ -11,6 +11,7 @@
 
 #include "app/atomic_file.h"
 #include "app/plot/metrics_csv.h"
+#include "envs/vec_env_interface.h"
 #include "app/plot/training_figures.h"
 #include "app/report/base64.h"
 #include "app/version.h"
@@ -105,7 +106,7 @@ void TrainingSummary(const fs::path& csv, std::ostringstream& html, ReportConten
   Row(html, {"column", "last value"}, true);
   const std::vector<std::string> wanted = {"iteration", "env_steps", "elapsed_s", "mean_reward",
                                            "mean_episode_length_s", "fall_rate", "terrain_level",
-                                           "error/lin_vel", "error/ang_vel", "lr", "action_std"};
+                                           kLinVelErrorStat, kAngVelErrorStat, "lr", "action_std"};
   std::vector<std::string> names = wanted;
   for (const std::string& n : t.NamesWithPrefix("level/")) names.push_back(n);
   for (const std::string& n : names) {

@@ -19,42 +19,60 @@ std::vector<std::pair<std::string, ObservationTermDef>> ObservationTermCatalog(i
   std::vector<std::pair<std::string, ObservationTermDef>> catalog = {
       {"base_lin_vel", {3, [](const ObservationInput& in, double* o) {
                           Copy3(in.state->base_lin_vel_b, o);
-                        }, MirrorRule::kVector}},
+                        }, MirrorRule::kVector,
+                        "linear velocity of the base body's free joint (qvel[0:3], world frame) "
+                        "rotated into the base frame: R_base^T v (m/s)"}},
       {"base_ang_vel", {3, [](const ObservationInput& in, double* o) {
                           Copy3(in.state->base_ang_vel_b, o);
-                        }, MirrorRule::kAxial}},
+                        }, MirrorRule::kAxial,
+                        "angular velocity of the base body's free joint (qvel[3:6], already in "
+                        "the base frame) (rad/s)"}},
       {"projected_gravity", {3, [](const ObservationInput& in, double* o) {
                                Copy3(in.state->projected_gravity_b, o);
-                             }, MirrorRule::kVector}},
+                             }, MirrorRule::kVector,
+                             "R_base^T (0, 0, -1): the unit gravity direction in the base frame, "
+                             "R_base from the free joint's quaternion (qpos[3:7])"}},
       {"velocity_commands", {3, [](const ObservationInput& in, double* o) {
                                const VelocityCommand& c = in.state->command;
                                o[0] = c.vx, o[1] = c.vy, o[2] = c.wz;
-                             }, MirrorRule::kCommand}},
+                             }, MirrorRule::kCommand,
+                             "the commanded (vx, vy, wz): vx, vy in the base's yaw frame (m/s), "
+                             "wz the yaw rate (rad/s)"}},
       {"joint_pos_rel", {num_joints, [](const ObservationInput& in, double* o) {
                            CopyVector(in.state->joint_pos_rel, o);
-                         }, MirrorRule::kJoints}},
+                         }, MirrorRule::kJoints,
+                         "q - default_joint_pos per joint, in joint_names order (rad)"}},
       {"joint_vel", {num_joints, [](const ObservationInput& in, double* o) {
                        CopyVector(in.state->joint_vel, o);
-                     }, MirrorRule::kJoints}},
+                     }, MirrorRule::kJoints,
+                     "qdot per joint, in joint_names order (rad/s)"}},
       {"last_action", {num_joints, [](const ObservationInput& in, double* o) {
                          CopyVector(in.state->action, o);
-                       }, MirrorRule::kJoints}},
+                       }, MirrorRule::kJoints,
+                       "the previous control step's raw network output (unclipped, before "
+                       "action_scale); zero after a reset"}},
       // The gait clock as a point on the unit circle, continuous across the period boundary.
       {"gait_phase", {2, [](const ObservationInput& in, double* o) {
                         const double angle = 2.0 * M_PI * in.state->gait_phase;
                         o[0] = std::sin(angle), o[1] = std::cos(angle);
-                      }, MirrorRule::kHalfPeriod}},
+                      }, MirrorRule::kHalfPeriod,
+                      "[sin, cos](2 pi phase), phase = (time since the reset) / gait_period_s "
+                      "mod 1"}},
   };
   if (num_points > 0) {
     catalog.push_back({"heightmap", {num_points, [num_points](const ObservationInput& in,
                                                               double* o) {
                                        std::memcpy(o, in.heightmap, sizeof(double) * num_points);
-                                     }, MirrorRule::kGridRows}});
+                                     }, MirrorRule::kGridRows,
+                                     "the heightmap source's grid (heightmap.source, "
+                                     "heightmap.convention) (m)"}});
     catalog.push_back({"heightmap_gt", {num_points, [num_points](const ObservationInput& in,
                                                                  double* o) {
                                           std::memcpy(o, in.heightmap_gt,
                                                       sizeof(double) * num_points);
-                                        }, MirrorRule::kGridRows}});
+                                        }, MirrorRule::kGridRows,
+                                        "the ground-truth heightmap on the same grid "
+                                        "(heightmap.convention) (m)"}});
   }
   return catalog;
 }
@@ -97,6 +115,14 @@ ObservationGroup::ObservationGroup(const std::string& path, const ObservationGro
       offset += term_defs_[i].size;
     }
   }
+}
+
+std::vector<ObservationTermSpec> ObservationGroup::term_specs() const {
+  std::vector<ObservationTermSpec> specs;
+  for (size_t i = 0; i < term_defs_.size(); ++i) {
+    specs.push_back({term_configs_[i], term_defs_[i].size, term_defs_[i].definition});
+  }
+  return specs;
 }
 
 SignedPermutation ObservationGroup::Mirror(const MirrorContext& context) const {

@@ -29,11 +29,20 @@ struct ObservationSlice {
 };
 
 // A term's size, fill function and left-right mirror rule; sizes come from the robot and the
-// grid.
+// grid. `definition` says what the raw value is (body, frame, formula, units) for the policy
+// contract, so a deployer can compute the term without reading this code.
 struct ObservationTermDef {
   int size = 0;
   std::function<void(const ObservationInput&, double* out)> fill;
   MirrorRule mirror = MirrorRule::kNone;
+  std::string definition;
+};
+
+// A term as a group kept it (a blind group drops "heightmap"): its settings, size and definition.
+struct ObservationTermSpec {
+  ObservationTermConfig config;
+  int size = 0;
+  std::string definition;
 };
 
 // The explicit name -> term map for a robot with `num_joints` joints and a heightmap of
@@ -55,6 +64,8 @@ class ObservationGroup {
   // Slices of the full observation (history frames oldest first, each frame in term order).
   const std::vector<ObservationSlice>& slices() const { return slices_; }
   const std::vector<ObservationTermConfig>& terms() const { return term_configs_; }
+  // The kept terms in order, with their sizes and definitions (EnvSpec, the policy contract).
+  std::vector<ObservationTermSpec> term_specs() const;
   // The group's mirror (every history frame mirrored in place; scale, symmetric clip and noise
   // commute with it). Throws ConfigError("<path>.terms[i].name", ...) for a term without a rule.
   SignedPermutation Mirror(const MirrorContext& context) const;

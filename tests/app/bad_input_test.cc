@@ -57,17 +57,6 @@ std::vector<int> Iterations(const fs::path& csv) {
   return iterations;
 }
 
-// Runs the CLI and returns its exit code and what it wrote to stderr.
-struct Outcome {
-  int rc = 0;
-  std::string err;
-};
-Outcome RunCapturing(const std::vector<std::string>& args) {
-  ::testing::internal::CaptureStderr();
-  const int rc = RunHmloco(args);
-  return {rc, ::testing::internal::GetCapturedStderr()};
-}
-
 void ExpectFailureNaming(const Outcome& o, const std::vector<std::string>& parts) {
   EXPECT_NE(o.rc, 0);
   for (const std::string& p : parts) {

@@ -41,7 +41,8 @@ TEST(ExportPolicy, KeepsThePolicyAndDropsTheOptimizer) {
   info.contract.SetStrings("joint_names", {"a", "b", "c"});
   rl::SaveCheckpoint(full, ac, &ppo, info);
 
-  ASSERT_EQ(Cli({"export-policy", "--checkpoint", full, "--out", small}), 0);
+  // This checkpoint's config builds no env of its size: the stored contract as it is.
+  ASSERT_EQ(Cli({"export-policy", "--checkpoint", full, "--out", small, "--keep-contract"}), 0);
   EXPECT_LT(fs::file_size(small), fs::file_size(full));
 
   rl::CheckpointInfo exported;
@@ -71,6 +72,34 @@ TEST(ExportPolicy, KeepsThePolicyAndDropsTheOptimizer) {
   }
   // --out may not overwrite the checkpoint it reads.
   EXPECT_NE(Cli({"export-policy", "--checkpoint", full, "--out", full}), 0);
+  // Without --keep-contract the contract is written anew from the config, which must fit.
+  EXPECT_NE(Cli({"export-policy", "--checkpoint", full, "--out", small}), 0);
+  fs::remove_all(dir);
+}
+
+TEST(ExportPolicy, WritesTheContractAnewFromTheCheckpointsConfig) {
+  const fs::path dir = fs::temp_directory_path() / "hmloco_export_policy_refresh_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string shipped = std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/flat_walk.h5";
+  const std::string out = (dir / "policy.h5").string();
+  ASSERT_EQ(Cli({"export-policy", "--checkpoint", shipped, "--out", out}), 0);
+  rl::CheckpointInfo before, after;
+  const auto original = rl::LoadPolicy(shipped, &before);
+  const auto exported = rl::LoadPolicy(out, &after);
+  // Every stored key keeps its value (the refresh adds, it does not reinterpret)...
+  for (const auto& [key, value] : before.contract.values()) {
+    ASSERT_TRUE(after.contract.Has(key)) << key;
+    if (key != "action") EXPECT_EQ(after.contract.values().at(key), value) << key;  // reworded
+  }
+  // ... the current code's keys are added ...
+  for (const char* key : {"model_checksum", "torque_limit", "obs.policy.term_definitions",
+                          "scene.terrain_friction", "reset.state", "commands.vx_range"}) {
+    EXPECT_TRUE(after.contract.Has(key)) << key;
+  }
+  // ... and the policy is the same.
+  Eigen::MatrixXf obs = Eigen::MatrixXf::Random(original->actor_obs_dim(), 4);
+  EXPECT_EQ(exported->ActInference(obs), original->ActInference(obs));
   fs::remove_all(dir);
 }
 

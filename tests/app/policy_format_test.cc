@@ -113,9 +113,11 @@ TEST(PolicyFormat, OnnxExportComputesTheSameActions) {
        {std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/flat_walk.h5",
         std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/terrain_walk.h5", normalized_file}) {
     const std::string model = (dir / (fs::path(policy).stem().string() + ".onnx")).string();
-    ASSERT_EQ(RunHmloco({"export-policy", "--checkpoint", policy, "--out", model, "--format",
-                         "onnx"}),
-              0);
+    std::vector<std::string> args = {"export-policy", "--checkpoint", policy, "--out", model,
+                                     "--format", "onnx"};
+    // The synthetic checkpoint has no config to write its contract anew from.
+    if (policy == normalized_file) args.push_back("--keep-contract");
+    ASSERT_EQ(RunHmloco(args), 0);
     // onnx.checker, shape inference, and the graph's actions against the file's actor.
     const std::string command = std::string(kPython) + " " + HMLOCO_SOURCE_DIR +
                                 "/scripts/onnx_check.py " + model + " " + policy +

@@ -1,5 +1,8 @@
-// Runs `hmloco ARGS...` in-process through the real CLI (app/cli.h) and returns its exit code.
+// Runs `hmloco ARGS...` in-process through the real CLI (app/cli.h) and returns its exit code
+// (RunHmloco) or its exit code and what it wrote to stderr (RunCapturing).
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <string>
@@ -24,6 +27,16 @@ inline int RunHmloco(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   return RunCli(static_cast<int>(argv.size()), argv.data());
+}
+
+struct Outcome {
+  int rc = 0;
+  std::string err;  // stderr
+};
+inline Outcome RunCapturing(const std::vector<std::string>& args) {
+  ::testing::internal::CaptureStderr();
+  const int rc = RunHmloco(args);
+  return {rc, ::testing::internal::GetCapturedStderr()};
 }
 
 }  // namespace hmloco::app

@@ -86,6 +86,19 @@ TEST_F(TrainInitFrom, BadInputsFailBeforeTheRunDirectoryIsTouched) {
   EXPECT_NE(Train("terrain.yaml", run, {"--init-from", (dir_ / "junk.h5").string()}), 0);
   expect_untouched();
   EXPECT_NE(RunHmloco({"train", "--resume", (dir_ / "flat").string(), "--init-from", source}), 0);
+  // Another action scale or control rate: the copied actions would mean something else.
+  for (const char* set : {"robot.action_scale=0.5", "sim.decimation=2"}) {
+    std::vector<std::string> args = {"train", "--config", Config("terrain.yaml"), "--run-dir",
+                                     run.string(), "--init-from", source};
+    args.insert(args.end(), kTiny.begin(), kTiny.end());
+    args.insert(args.end(), {"--set", set});
+    const Outcome result = RunCapturing(args);
+    EXPECT_NE(result.rc, 0) << set;
+    const std::string text = set, key = text.substr(text.find('.') + 1, text.find('=') - text.find('.') - 1);
+    EXPECT_NE(result.err.find(source), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(key + " is "), std::string::npos) << result.err;
+    expect_untouched();
+  }
 }
 
 }  // namespace

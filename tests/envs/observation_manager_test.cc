@@ -56,6 +56,14 @@ std::vector<float> Compute(ObservationGroup* g, int env, const Input& in, bool r
   return out;
 }
 
+TEST(ObservationTermCatalog, EveryTermSaysWhatItIs) {
+  // The policy contract carries these definitions: a term without one leaves a deployer guessing.
+  for (const auto& [name, def] : ObservationTermCatalog(kJoints, 12)) {
+    EXPECT_GT(def.definition.size(), 20u) << name;
+    EXPECT_NE(def.definition.find('('), std::string::npos) << name << ": no units or frame";
+  }
+}
+
 TEST(ObservationGroup, SlicesAreComputedFromTheTerms) {
   ObservationGroupConfig c;
   c.terms = {Term("base_ang_vel"), Term("projected_gravity"), Term("velocity_commands"),
