@@ -66,6 +66,13 @@ void AddScene(const mjModel* m, rl::CheckpointContract* c) {
   c->SetString("scene.cone", Name(kCones, 2, m->opt.cone));
   c->SetString("scene.integrator", Name(kIntegrators, 3, m->opt.integrator));
   c->SetVector("scene.gravity", {m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]});
+  c->SetDouble("scene.tolerance", m->opt.tolerance);
+  c->SetDouble("scene.impratio", m->opt.impratio);
+  c->SetDouble("scene.noslip_iterations", m->opt.noslip_iterations);
+  c->SetDouble("scene.mpr_iterations", m->opt.mpr_iterations);
+  c->SetDouble("scene.disableflags", m->opt.disableflags);
+  c->SetDouble("scene.enableflags", m->opt.enableflags);
+  c->SetString("scene.mujoco_version", mj_versionString());
   const int terrain = mj_name2id(m, mjOBJ_GEOM, "terrain");
   if (terrain < 0) return;
   c->SetString("scene.terrain_geom", m->geom_type[terrain] == mjGEOM_PLANE ? "plane" : "hfield");
@@ -73,6 +80,10 @@ void AddScene(const mjModel* m, rl::CheckpointContract* c) {
                                           m->geom_friction[3 * terrain + 1],
                                           m->geom_friction[3 * terrain + 2]});
   c->SetDouble("scene.terrain_condim", m->geom_condim[terrain]);
+  c->SetDouble("scene.terrain_margin", m->geom_margin[terrain]);
+  c->SetDouble("scene.terrain_gap", m->geom_gap[terrain]);
+  c->SetDouble("scene.terrain_solmix", m->geom_solmix[terrain]);
+  c->SetDouble("scene.terrain_priority", m->geom_priority[terrain]);
   c->SetVector("scene.terrain_solref", {m->geom_solref[mjNREF * terrain],
                                         m->geom_solref[mjNREF * terrain + 1]});
   std::vector<double> solimp(m->geom_solimp + mjNIMP * terrain,
@@ -102,9 +113,11 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
               "unsquashed (the Gaussian's mean when deployed)");
   c.SetString("control_law",
               "torque = clip(kp (target - q) - kd qdot, -torque_limit, torque_limit), recomputed "
-              "every physics step with the target held for decimation steps");
+              "every physics step with the target held for decimation steps; each joint's motor "
+              "actuator (same name) gets ctrl = torque / gear, torque_limit = |gear| x ctrlrange");
   c.SetDouble("action_scale", config.robot.action_scale);
   c.SetString("robot.mjcf", config.robot.mjcf);
+  c.SetString("robot.mjcf_relative_to", "the hmloco repository root (when not absolute)");
   c.SetString("robot.base_body", config.robot.base_body);
   c.SetString("model_checksum", spec.model_checksum);
   c.SetString("model_checksum_covers",

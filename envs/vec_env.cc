@@ -174,8 +174,8 @@ long VecEnv::unstable_count() const {
 }
 
 EnvMirrors VecEnv::Mirrors() const {
-  MirrorContext context{JointMirror(model_.get(), *pd_), spec_.heightmap_grid.nx,
-                        spec_.heightmap_grid.ny};
+  MirrorContext context{JointMirror(model_.get(), *pd_),
+                        {spec_.heightmap_grid.nx, spec_.heightmap_grid.ny}};
   return {policy_group_->Mirror(context), critic_group_->Mirror(context), context.joints};
 }
 

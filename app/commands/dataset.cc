@@ -132,8 +132,8 @@ void WritePreview(const std::string& file, const std::string& dir, int frames) {
     tiles[2].vmax = 1.0;
     tiles[2].pixel_aspect = 1.0;
     tiles[3].title = "heightmap GT (m)";
-    tiles[3].image = plot::HeightmapImage(Eigen::VectorXf(batch.heightmap.col(0)), l.grid_nx,
-                                          l.grid_ny);
+    tiles[3].image = plot::HeightmapImage(Eigen::VectorXf(batch.heightmap.col(0)), l.grid.nx,
+                                          l.grid.ny);
     tiles[3].colormap = &plot::Colormap::Diverging();
     tiles[3].symmetric = true;
     const int type = batch.terrain(0, 0), level = batch.terrain(1, 0);

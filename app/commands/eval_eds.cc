@@ -87,8 +87,8 @@ nlohmann::json ToJson(const eds::EdsEvaluation& r) {
       {"per_terrain_mae_cm", terrain},
       {"per_terrain_frames", terrain_frames},
       {"mae_by_time_cm", by_time},
-      {"grid_nx", r.grid_nx},
-      {"grid_ny", r.grid_ny},
+      {"grid_nx", r.grid.nx},
+      {"grid_ny", r.grid.ny},
       {"cell_mae_cm", std::vector<double>(m.cell_mae_cm.data(),
                                           m.cell_mae_cm.data() + m.cell_mae_cm.size())},
       {"examples", examples},
@@ -150,7 +150,7 @@ void RunEvalEds(const EvalEdsOptions& o) {
     f << json.dump(2) << "\n";
     if (!f) throw std::runtime_error(json_file + ": cannot write");
   }
-  plot::CellErrorFigure(r.metrics.cell_mae_cm, r.metrics.cell_bias_cm, r.grid_nx, r.grid_ny,
+  plot::CellErrorFigure(r.metrics.cell_mae_cm, r.metrics.cell_bias_cm, r.grid.nx, r.grid.ny,
                         fmt::format("per-cell error, MAE {:.2f} cm", r.metrics.mae_cm))
       .SavePng((std::filesystem::path(out) / "error_map.png").string());
   std::vector<plot::HeightmapComparisonRow> rows;
@@ -160,7 +160,7 @@ void RunEvalEds(const EvalEdsOptions& o) {
                     e.pred, e.target});
   }
   if (!rows.empty()) {
-    plot::HeightmapComparisonFigure(rows, r.grid_nx, r.grid_ny,
+    plot::HeightmapComparisonFigure(rows, r.grid.nx, r.grid.ny,
                                     fmt::format("{}: frames with the most edge cells", r.split))
         .SavePng((std::filesystem::path(out) / "examples.png").string());
   }

@@ -123,7 +123,7 @@ void RunTrainEds(const TrainEdsOptions& o) {
       "encoders {}; {} trainable parameters; grid {} x {}; height offset {:.3f} m, "
       "scale {:.3f} m; {} train frames, {} validation windows",
       trainer->encoders_trainable() ? "trained" : "frozen (latents cached)", num_params,
-      cfg.grid_nx, cfg.grid_ny, cfg.height_offset, cfg.height_scale, trainer->num_train_frames(),
+      cfg.grid.nx, cfg.grid.ny, cfg.height_offset, cfg.height_scale, trainer->num_train_frames(),
       trainer->num_val_windows());
   const eds::EdsTrainConfig& c = settings.eds;
   spdlog::info("AdamW lr {} wd {}, batch {} sequences, {} epochs, edge_weight {}", c.optim.lr,

@@ -93,11 +93,11 @@ SignedPermutation TermMirror(MirrorRule rule, int size, const MirrorContext& con
       expect_size(context.joints.size(), "joint");
       return context.joints;
     case MirrorRule::kGridRows: {
-      expect_size(context.grid_nx * context.grid_ny, "heightmap");
+      expect_size(context.grid.nx * context.grid.ny, "heightmap");
       SignedPermutation p;
-      for (int iy = 0; iy < context.grid_ny; ++iy) {
-        for (int ix = 0; ix < context.grid_nx; ++ix) {
-          p.source.push_back((context.grid_ny - 1 - iy) * context.grid_nx + ix);
+      for (int iy = 0; iy < context.grid.ny; ++iy) {
+        for (int ix = 0; ix < context.grid.nx; ++ix) {
+          p.source.push_back((context.grid.ny - 1 - iy) * context.grid.nx + ix);
           p.sign.push_back(1.0f);
         }
       }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/heightmap/grid_shape.h"
 #include "envs/observations/signed_permutation.h"
 #include "envs/pd_controller.h"
 
@@ -35,7 +36,7 @@ enum class MirrorRule {
 // What the rules need: the joint mirror and the heightmap grid.
 struct MirrorContext {
   SignedPermutation joints;
-  int grid_nx = 0, grid_ny = 0;
+  GridShape grid;
 };
 
 // The joint mirror of the PD controller's joints (action order), from their names and world axes

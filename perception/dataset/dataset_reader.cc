@@ -54,7 +54,7 @@ DatasetReader::DatasetReader(const std::string& path) : path_(path) {
     l.range_cols = static_cast<int>(dims[2]);
     mask_ = Open("range_mask", 3, {hsize_t(l.range_rows), hsize_t(l.range_cols)});
     state_ = Open("state", 2, {15});
-    heightmap_ = Open("heightmap", 3, {hsize_t(l.grid_ny), hsize_t(l.grid_nx)});
+    heightmap_ = Open("heightmap", 3, {hsize_t(l.grid.ny), hsize_t(l.grid.nx)});
     terrain_ = Open("terrain", 2, {2});
     H5::DataSet episode = Open("episode", 1, {});
     Open("frame", 1, {});

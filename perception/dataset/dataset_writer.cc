@@ -86,7 +86,7 @@ DatasetWriter::DatasetWriter(const std::string& path, const DatasetMetadata& met
     impl_->mask = CreateExtendible(f, "range_mask", u8, {rr, rc}, cf, level);
     impl_->state = CreateExtendible(f, "state", f32, {15}, small, level);
     impl_->heightmap = CreateExtendible(f, "heightmap", f32,
-                                        {hsize_t(l.grid_ny), hsize_t(l.grid_nx)}, small, level);
+                                        {hsize_t(l.grid.ny), hsize_t(l.grid.nx)}, small, level);
     impl_->terrain = CreateExtendible(f, "terrain", i32, {2}, small, level);
     impl_->episode = CreateExtendible(f, "episode", i32, {}, small, level);
     impl_->frame = CreateExtendible(f, "frame", i32, {}, small, level);

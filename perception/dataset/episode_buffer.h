@@ -8,16 +8,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "envs/heightmap/grid_shape.h"
+
 namespace hmloco {
 
 // Sizes of one frame's arrays.
 struct DatasetLayout {
   int depth_rows = 120, depth_cols = 160;  // depth image
   int range_rows = 40, range_cols = 276;   // LiDAR range image and mask
-  int grid_nx = 15, grid_ny = 11;          // heightmap grid (index iy * nx + ix)
+  GridShape grid;                          // heightmap grid (index iy * nx + ix), the env's
   int depth_size() const { return depth_rows * depth_cols; }
   int range_size() const { return range_rows * range_cols; }
-  int grid_size() const { return grid_nx * grid_ny; }
+  int grid_size() const { return grid.num_points(); }
 };
 
 struct EpisodeBuffer {
@@ -35,7 +37,7 @@ struct EpisodeBuffer {
   std::vector<float> range;      // (capacity x range_rows x range_cols) metres
   std::vector<uint8_t> mask;     // (capacity x range_rows x range_cols) 1 = measured
   std::vector<float> state;      // (capacity x 15) see state_features.h
-  std::vector<float> heightmap;  // (capacity x grid_ny x grid_nx) metres
+  std::vector<float> heightmap;  // (capacity x grid.ny x grid.nx) metres
   std::vector<int32_t> terrain;  // (capacity x 2) terrain type (column) and level
 };
 

@@ -11,8 +11,8 @@ DatasetLayout MakeDatasetLayout(const SensorsConfig& sensors, const HeightmapCon
   l.depth_cols = sensors.depth.width;
   l.range_rows = sensors.range_image.height;
   l.range_cols = sensors.range_image.width;
-  l.grid_nx = grid.nx;
-  l.grid_ny = grid.ny;
+  l.grid.nx = grid.nx;
+  l.grid.ny = grid.ny;
   return l;
 }
 

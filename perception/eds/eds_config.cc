@@ -102,9 +102,9 @@ void EdsConfig::Validate() const {
   for (double s : state_std) {
     if (!(s > 0.0)) throw ConfigError("eds.state_std", "entries must be positive");
   }
-  if (grid_nx <= 0 || grid_ny <= 0) {
-    throw ConfigError("eds.grid_nx", "grid must be positive, got " + std::to_string(grid_nx) +
-                                         " x " + std::to_string(grid_ny));
+  if (grid.nx <= 0 || grid.ny <= 0) {
+    throw ConfigError("eds.grid_nx", "grid must be positive, got " + std::to_string(grid.nx) +
+                                         " x " + std::to_string(grid.ny));
   }
   if (!(height_scale > 0.0)) {
     throw ConfigError("eds.height_scale", "must be positive, got " + std::to_string(height_scale));

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "envs/heightmap/grid_shape.h"
+
 namespace hmloco::eds {
 
 // One image modality's encoder (and its autoencoder's decoder).
@@ -72,14 +74,13 @@ struct EdsConfig {
   // State normalization (x - mean) / std, per feature; empty = 0 / 1.
   std::vector<double> state_mean;
   std::vector<double> state_std;
-  int grid_nx = 15;  // heightmap grid (envs/heightmap/heightmap_grid.h), num_points = nx * ny
-  int grid_ny = 11;
+  GridShape grid;  // the heightmap grid it predicts (the dataset's, the env's)
   // The network predicts (h - height_offset) / height_scale; outputs are in metres.
   double height_offset = 0.0;
   double height_scale = 1.0;
   ReconstructorConfig reconstructor;
 
-  int num_points() const { return grid_nx * grid_ny; }
+  int num_points() const { return grid.num_points(); }
   int latent_total() const;  // sum of the used modalities' latent_dim
   int fusion_input_dim() const { return latent_total() + state_dim + num_points(); }
   // Throws ConfigError("eds.<field>", ...).

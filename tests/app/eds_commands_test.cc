@@ -152,7 +152,7 @@ TEST(EdsCommands, PretrainAndTrainEndToEndThroughTheCli) {
   EXPECT_TRUE(model->config().use_depth);
   EXPECT_FALSE(model->config().use_lidar);
   EXPECT_EQ(model->config().reconstructor.gru_hidden, 16);
-  EXPECT_EQ(model->config().grid_nx, 5);
+  EXPECT_EQ(model->config().grid.nx, 5);
 
   // Errors: rc 1 with the reason on the log, and no run directory.
   auto ring = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(16);

@@ -43,8 +43,8 @@ DatasetLayout TinyLayout() {
   l.depth_cols = 16;
   l.range_rows = 8;
   l.range_cols = 20;
-  l.grid_nx = 4;
-  l.grid_ny = 3;
+  l.grid.nx = 4;
+  l.grid.ny = 3;
   return l;
 }
 
@@ -76,9 +76,9 @@ void WriteTinyDataset(const std::string& path, const DatasetLayout& l) {
       for (int i = 0; i < 15; ++i) b.state[f * 15 + i] = u(rng) - 0.5f;
       const int step_ix = static_cast<int>(u(rng) * 4);
       const float rise = 0.15f * u(rng);
-      for (int iy = 0; iy < l.grid_ny; ++iy) {
-        for (int ix = 0; ix < l.grid_nx; ++ix) {
-          b.heightmap[f * l.grid_size() + iy * l.grid_nx + ix] =
+      for (int iy = 0; iy < l.grid.ny; ++iy) {
+        for (int ix = 0; ix < l.grid.nx; ++ix) {
+          b.heightmap[f * l.grid_size() + iy * l.grid.nx + ix] =
               -0.05f + (ix >= step_ix ? rise : 0.0f) + 0.01f * u(rng);
         }
       }
@@ -99,8 +99,8 @@ EdsConfig TinyConfig(const DatasetLayout& l) {
   c.lidar = {.name = "lidar", .raw_channels = 2, .raw_height = l.range_rows,
              .raw_width = l.range_cols, .circular_width = true, .input_offset = 1.3,
              .input_scale = 1.0, .conv_channels = {2, 3, 3, 4}, .latent_dim = 5};
-  c.grid_nx = l.grid_nx;
-  c.grid_ny = l.grid_ny;
+  c.grid.nx = l.grid.nx;
+  c.grid.ny = l.grid.ny;
   c.reconstructor.fusion_dim = 8;
   c.reconstructor.gru_hidden = 7;
   c.reconstructor.gru_layers = 2;
@@ -223,7 +223,7 @@ TEST(EvalEds, MismatchesNameTheFilesAndTheField) {
   Fixture fx;
   // Grid: a 5 x 3 model on the 4 x 3 dataset.
   DatasetLayout wide = TinyLayout();
-  wide.grid_nx = 5;
+  wide.grid.nx = 5;
   const std::string wide_model = TempPath("wide.h5");
   EdsModel(TinyConfig(wide), 1).Save(wide_model);
   std::string error = ErrorOf(wide_model, fx.dataset);

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "rl/checkpoint.h"
@@ -87,10 +88,17 @@ TEST(ExportPolicy, WritesTheContractAnewFromTheCheckpointsConfig) {
   rl::CheckpointInfo before, after;
   const auto original = rl::LoadPolicy(shipped, &before);
   const auto exported = rl::LoadPolicy(out, &after);
-  // Every stored key keeps its value (the refresh adds, it does not reinterpret)...
+  // Every stored key keeps its value (the refresh adds, it does not reinterpret); prose (a
+  // string with a space: the control law's or a term's wording) may be reworded...
+  auto is_prose = [](const rl::CheckpointContract::Value& v) {
+    const auto* text = std::get_if<std::string>(&v);
+    const auto* texts = std::get_if<std::vector<std::string>>(&v);
+    return (text && text->find(' ') != std::string::npos) ||
+           (texts && !texts->empty() && texts->front().find(' ') != std::string::npos);
+  };
   for (const auto& [key, value] : before.contract.values()) {
     ASSERT_TRUE(after.contract.Has(key)) << key;
-    if (key != "action") EXPECT_EQ(after.contract.values().at(key), value) << key;  // reworded
+    if (!is_prose(value)) EXPECT_EQ(after.contract.values().at(key), value) << key;
   }
   // ... the current code's keys are added ...
   for (const char* key : {"model_checksum", "torque_limit", "obs.policy.term_definitions",

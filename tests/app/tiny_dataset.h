@@ -15,8 +15,8 @@ inline void WriteTinyDataset(const std::string& path) {
   meta.layout.depth_cols = 16;
   meta.layout.range_rows = 8;
   meta.layout.range_cols = 24;
-  meta.layout.grid_nx = 5;
-  meta.layout.grid_ny = 4;
+  meta.layout.grid.nx = 5;
+  meta.layout.grid.ny = 4;
   meta.sequence_length = 10;
   meta.terrain_types = {"flat"};
   meta.sensors_config = "{}";
@@ -40,7 +40,7 @@ inline void WriteTinyDataset(const std::string& path) {
       for (int i = 0; i < 15; ++i) b.state[f * 15 + i] = static_cast<float>(std::sin(phase + i));
       for (int i = 0; i < l.grid_size(); ++i) {
         b.heightmap[f * l.grid_size() + i] =
-            static_cast<float>(0.05 * std::sin(0.8 * (i % l.grid_nx) + phase));
+            static_cast<float>(0.05 * std::sin(0.8 * (i % l.grid.nx) + phase));
       }
       ++b.frames;
     }

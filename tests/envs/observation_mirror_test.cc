@@ -59,7 +59,7 @@ TEST(ObservationMirror, EveryCatalogTermHasAnInvolutiveMirror) {
   c.terrain.mode = "plane";
   Robot robot(c);
   const HeightmapGrid grid = HeightmapGrid::FromConfig(c.heightmap);
-  const MirrorContext context{JointMirror(robot.model.get(), robot.pd), grid.nx, grid.ny};
+  const MirrorContext context{JointMirror(robot.model.get(), robot.pd), {grid.nx, grid.ny}};
   for (const auto& [name, def] : ObservationTermCatalog(23, grid.num_points())) {
     SCOPED_TRACE(name);
     ASSERT_NE(def.mirror, MirrorRule::kNone);

@@ -42,8 +42,8 @@ DatasetLayout SmallLayout() {
   l.depth_cols = 4;
   l.range_rows = 2;
   l.range_cols = 5;
-  l.grid_nx = 3;
-  l.grid_ny = 2;
+  l.grid.nx = 3;
+  l.grid.ny = 2;
   return l;
 }
 
@@ -111,8 +111,8 @@ TEST(DatasetFile, RoundTripReturnsTheWrittenFramesInOrder) {
   EXPECT_EQ(info.layout.depth_cols, 4);
   EXPECT_EQ(info.layout.range_rows, 2);
   EXPECT_EQ(info.layout.range_cols, 5);
-  EXPECT_EQ(info.layout.grid_nx, 3);
-  EXPECT_EQ(info.layout.grid_ny, 2);
+  EXPECT_EQ(info.layout.grid.nx, 3);
+  EXPECT_EQ(info.layout.grid.ny, 2);
   EXPECT_EQ(info.frame_rate, 10.0);
   EXPECT_EQ(info.sequence_length, 7);
   EXPECT_EQ(info.terrain_types, (std::vector<std::string>{"flat", "stairs_up"}));
@@ -512,8 +512,8 @@ TEST(DatasetRecorder, TinyRecordingHasConsistentFramesAndState) {
   EXPECT_EQ(info.layout.depth_cols, 32);
   EXPECT_EQ(info.layout.range_rows, 40);
   EXPECT_EQ(info.layout.range_cols, 276);
-  EXPECT_EQ(info.layout.grid_nx, 15);
-  EXPECT_EQ(info.layout.grid_ny, 11);
+  EXPECT_EQ(info.layout.grid.nx, 15);
+  EXPECT_EQ(info.layout.grid.ny, 11);
   EXPECT_NE(info.sensors_config.find("\"points_per_frame\": 3000"), std::string::npos);
   SequenceBatch batch;
   for (int e = 0; e < 4; ++e) {

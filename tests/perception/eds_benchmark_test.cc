@@ -30,8 +30,8 @@ EdsConfig TinyConfig() {
              .input_scale = 1.4,
              .conv_channels = {2, 3, 3, 4},
              .latent_dim = 5};
-  c.grid_nx = 4;
-  c.grid_ny = 3;
+  c.grid.nx = 4;
+  c.grid.ny = 3;
   c.reconstructor.fusion_dim = 8;
   c.reconstructor.gru_hidden = 7;
   c.reconstructor.gru_layers = 2;

@@ -81,8 +81,8 @@ EdsConfig TinyEdsConfig(const SensorsConfig& s, int nx = 5, int ny = 3) {
              .input_scale = 1.4,
              .conv_channels = {2, 2, 3, 2},
              .latent_dim = 5};
-  c.grid_nx = nx;
-  c.grid_ny = ny;
+  c.grid.nx = nx;
+  c.grid.ny = ny;
   c.height_offset = 0.02;
   c.height_scale = 0.1;
   c.reconstructor.fusion_dim = 8;

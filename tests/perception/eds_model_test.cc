@@ -68,8 +68,8 @@ EdsConfig TinyConfig() {
   EdsConfig c;
   c.depth = TinyDepth();
   c.lidar = TinyLidar();
-  c.grid_nx = 4;
-  c.grid_ny = 3;
+  c.grid.nx = 4;
+  c.grid.ny = 3;
   c.reconstructor.fusion_dim = 8;
   c.reconstructor.gru_hidden = 7;
   c.reconstructor.gru_layers = 2;
@@ -197,7 +197,7 @@ TEST(EdsModelTest, SaveLoadRoundTripGivesIdenticalOutputs) {
   const std::string file = TempFile("roundtrip.h5");
   model->Save(file);
   auto loaded = EdsModel::Load(file);
-  EXPECT_EQ(loaded->config().grid_nx, 4);
+  EXPECT_EQ(loaded->config().grid.nx, 4);
   EXPECT_EQ(loaded->config().lidar, c.lidar);
   EXPECT_EQ(loaded->config().state_std, c.state_std);
   EXPECT_DOUBLE_EQ(loaded->config().height_scale, 0.2);

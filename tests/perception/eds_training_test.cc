@@ -39,8 +39,8 @@ DatasetLayout TinyLayout() {
   l.depth_cols = 16;
   l.range_rows = 8;
   l.range_cols = 24;
-  l.grid_nx = 5;
-  l.grid_ny = 4;
+  l.grid.nx = 5;
+  l.grid.ny = 4;
   return l;
 }
 
@@ -74,9 +74,9 @@ void WriteTinyDataset(const std::string& path, int episodes, int frames) {
         }
       }
       for (int i = 0; i < 15; ++i) b.state[f * 15 + i] = static_cast<float>(std::sin(phase + i));
-      for (int iy = 0; iy < l.grid_ny; ++iy) {
-        for (int ix = 0; ix < l.grid_nx; ++ix) {
-          b.heightmap[f * l.grid_size() + iy * l.grid_nx + ix] =
+      for (int iy = 0; iy < l.grid.ny; ++iy) {
+        for (int ix = 0; ix < l.grid.nx; ++ix) {
+          b.heightmap[f * l.grid_size() + iy * l.grid.nx + ix] =
               static_cast<float>(0.05 * std::sin(0.8 * ix + phase) + 0.01 * iy - 0.3);
         }
       }
@@ -281,8 +281,8 @@ TEST_F(TinyTraining, ReconstructorOnFrozenEncodersLearnsAndItsFileReproducesIt) 
   EXPECT_FALSE(trainer.encoders_trainable());
   EXPECT_TRUE(trainer.warnings().empty());
   const EdsConfig& cfg = trainer.model().config();
-  EXPECT_EQ(cfg.grid_nx, 5);
-  EXPECT_EQ(cfg.grid_ny, 4);
+  EXPECT_EQ(cfg.grid.nx, 5);
+  EXPECT_EQ(cfg.grid.ny, 4);
   EXPECT_EQ(cfg.lidar.raw_channels, 2);  // from the autoencoder file
   // Normalization: the train split's statistics.
   double sum = 0, state0 = 0;

@@ -14,8 +14,8 @@ namespace {
 
 HeightmapMetricsOptions Grid(int nx, int ny) {
   HeightmapMetricsOptions o;
-  o.grid_nx = nx;
-  o.grid_ny = ny;
+  o.grid.nx = nx;
+  o.grid.ny = ny;
   return o;
 }
 

@@ -60,10 +60,10 @@ void CheckModelMatchesDataset(const EdsConfig& c, const std::string& model_file,
                               const DatasetReader& reader) {
   const DatasetLayout& l = reader.info().layout;
   const std::string& data = reader.path();
-  if (c.grid_nx != l.grid_nx || c.grid_ny != l.grid_ny) {
-    throw std::runtime_error(model_file + ": grid_nx x grid_ny " + Size(c.grid_nx, c.grid_ny) +
+  if (c.grid.nx != l.grid.nx || c.grid.ny != l.grid.ny) {
+    throw std::runtime_error(model_file + ": grid_nx x grid_ny " + Size(c.grid.nx, c.grid.ny) +
                              " differs from dataset " + data + ": heightmap grid_nx x grid_ny " +
-                             Size(l.grid_nx, l.grid_ny));
+                             Size(l.grid.nx, l.grid.ny));
   }
   if (c.state_dim != kDatasetStateDim) {
     throw std::runtime_error(model_file + ": state_dim " + std::to_string(c.state_dim) +
@@ -102,13 +102,13 @@ EdsEvaluation EvaluateEds(std::unique_ptr<EdsModel> model, const std::string& mo
   result.model = model_name;
   result.dataset = reader.path();
   result.split = options.split;
-  result.grid_nx = config.grid_nx;
-  result.grid_ny = config.grid_ny;
+  result.grid.nx = config.grid.nx;
+  result.grid.ny = config.grid.ny;
   result.frame_rate = info.frame_rate;
   result.terrain_names = info.terrain_types;
   HeightmapMetricsOptions mo;
-  mo.grid_nx = config.grid_nx;
-  mo.grid_ny = config.grid_ny;
+  mo.grid.nx = config.grid.nx;
+  mo.grid.ny = config.grid.ny;
   mo.edge_threshold = options.edge_threshold;
   mo.time_bin_edges = options.time_bin_edges;
   mo.terrain_names = info.terrain_types;
@@ -177,7 +177,7 @@ EdsEvaluation EvaluateEds(std::unique_ptr<EdsModel> model, const std::string& mo
 
       if (max_examples > 0) {
         const std::vector<uint8_t> band =
-            HeightmapMetrics::EdgeBand(target, config.grid_nx, config.grid_ny,
+            HeightmapMetrics::EdgeBand(target, config.grid.nx, config.grid.ny,
                                        options.edge_threshold);
         const double share = std::count(band.begin(), band.end(), 1) /
                              static_cast<double>(band.size());

@@ -41,7 +41,7 @@ struct EdsEvaluation {
   std::string model, dataset, split;
   int episodes = 0;
   int64_t frames = 0;
-  int grid_nx = 0, grid_ny = 0;
+  GridShape grid;
   double frame_rate = 0.0;
   std::vector<std::string> terrain_names;
   HeightmapMetricsSummary metrics;

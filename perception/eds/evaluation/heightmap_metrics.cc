@@ -19,9 +19,9 @@ double Mean(double sum, int64_t n) { return n > 0 ? sum / static_cast<double>(n)
 }  // namespace
 
 HeightmapMetrics::HeightmapMetrics(const HeightmapMetricsOptions& options) : options_(options) {
-  if (options_.grid_nx <= 0 || options_.grid_ny <= 0) {
-    throw std::invalid_argument("HeightmapMetrics: grid " + std::to_string(options_.grid_nx) +
-                                " x " + std::to_string(options_.grid_ny) + " is empty");
+  if (options_.grid.nx <= 0 || options_.grid.ny <= 0) {
+    throw std::invalid_argument("HeightmapMetrics: grid " + std::to_string(options_.grid.nx) +
+                                " x " + std::to_string(options_.grid.ny) + " is empty");
   }
   const std::vector<double>& edges = options_.time_bin_edges;
   if (edges.empty() || edges[0] != 0.0 || !std::is_sorted(edges.begin(), edges.end()) ||
@@ -29,7 +29,7 @@ HeightmapMetrics::HeightmapMetrics(const HeightmapMetricsOptions& options) : opt
     throw std::invalid_argument(
         "HeightmapMetrics: time_bin_edges must start at 0 and increase strictly");
   }
-  num_points_ = options_.grid_nx * options_.grid_ny;
+  num_points_ = options_.grid.nx * options_.grid.ny;
   Clear();
 }
 
@@ -82,7 +82,7 @@ void HeightmapMetrics::Add(const Eigen::Ref<const Eigen::VectorXf>& pred,
                                 " and target " + std::to_string(target.size()) +
                                 " values for a grid of " + std::to_string(num_points_));
   }
-  band_ = EdgeBand(target, options_.grid_nx, options_.grid_ny, options_.edge_threshold);
+  band_ = EdgeBand(target, options_.grid.nx, options_.grid.ny, options_.edge_threshold);
   double frame_abs = 0.0, edge_abs = 0.0;
   int64_t edge_cells = 0;
   for (int i = 0; i < num_points_; ++i) {

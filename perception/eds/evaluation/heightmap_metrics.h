@@ -19,10 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "envs/heightmap/grid_shape.h"
+
 namespace hmloco::eds {
 
 struct HeightmapMetricsOptions {
-  int grid_nx = 15, grid_ny = 11;
+  GridShape grid;  // the dataset's
   double edge_threshold = 0.05;  // m
   // Lower edges of the time bins (s), ascending, starting at 0.
   std::vector<double> time_bin_edges = {0.0, 0.5, 1.0, 2.0, 3.2};

@@ -23,8 +23,8 @@ constexpr uint64_t kEdsSensorStream = 0x6564732d73656e73ULL;  // "eds-sens"
 std::unique_ptr<EdsModel> RandomModel(const HeightmapContext& context,
                                       const SensorsConfig& sensors) {
   EdsConfig c;
-  c.grid_nx = context.grid->nx;
-  c.grid_ny = context.grid->ny;
+  c.grid.nx = context.grid->nx;
+  c.grid.ny = context.grid->ny;
   c.depth.raw_height = sensors.depth.height;
   c.depth.raw_width = sensors.depth.width;
   c.lidar.raw_height = sensors.range_image.height;
@@ -61,9 +61,9 @@ std::string Size(int c, int h, int w) {
 // The model must read the frames these sensors produce and predict the env's grid.
 void CheckModel(const EdsConfig& c, const HeightmapGrid& grid, const HeightmapConfig& heightmap,
                 const SensorsConfig& sensors, const std::string& name) {
-  if (c.grid_nx != grid.nx || c.grid_ny != grid.ny) {
+  if (c.grid.nx != grid.nx || c.grid.ny != grid.ny) {
     std::ostringstream s;
-    s << name << " predicts a " << c.grid_nx << " x " << c.grid_ny
+    s << name << " predicts a " << c.grid.nx << " x " << c.grid.ny
       << " grid (nx x ny), the env's heightmap grid is " << grid.nx << " x " << grid.ny
       << " (heightmap.length " << heightmap.length << ", width " << heightmap.width
       << ", resolution " << heightmap.resolution << ")";

@@ -102,8 +102,8 @@ EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
   const Eigen::ArrayXXd h = train_.heightmap.cast<double>().array();
   cfg.height_offset = h.mean();
   cfg.height_scale = std::max(1e-3, std::sqrt((h - cfg.height_offset).square().mean()));
-  cfg.grid_nx = layout.grid_nx;
-  cfg.grid_ny = layout.grid_ny;
+  cfg.grid.nx = layout.grid.nx;
+  cfg.grid.ny = layout.grid.ny;
   cfg.reconstructor = config_.reconstructor;
   model_ = std::make_unique<EdsModel>(cfg, config_.optim.seed);
   if (cfg.use_depth && !inputs.depth_autoencoder.empty()) {
@@ -204,7 +204,7 @@ EdsValMetrics EdsTrainer::Evaluate(EdsModel& model) {
     h0_.setZero(model.state_dim(), bc);
     prev0_.setZero(cfg.num_points(), bc);
     const nn::Matrix& pred = model.ForwardSequence(latents_, state_, config_.seq_len, h0_, prev0_);
-    const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(pred, target_, cfg.grid_nx, cfg.grid_ny,
+    const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(pred, target_, cfg.grid.nx, cfg.grid.ny,
                                                            config_.loss.edge_weight, nullptr);
     const double cols = static_cast<double>(pred.cols());
     m.loss += v.total * cols;
@@ -270,7 +270,7 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
       const nn::Matrix& pred =
           model.ForwardSequence(latents_, state_, config_.seq_len, h0_, prev0_);
       const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(
-          pred, target_, cfg.grid_nx, cfg.grid_ny, config_.loss.edge_weight, &grad_);
+          pred, target_, cfg.grid.nx, cfg.grid.ny, config_.loss.edge_weight, &grad_);
       loss_sum += v.total * static_cast<double>(pred.cols());
       loss_cols += pred.cols();
       model.ZeroGrad();
