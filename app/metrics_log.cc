@@ -1,5 +1,6 @@
 #include "app/metrics_log.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,41 @@ std::vector<std::string> RowsThrough(const std::vector<std::string>& lines, int 
   return kept;
 }
 
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t begin = 0;
+  for (size_t end; (end = line.find(',', begin)) != std::string::npos; begin = end + 1) {
+    fields.push_back(line.substr(begin, end - begin));
+  }
+  fields.push_back(line.substr(begin));
+  return fields;
+}
+
+// Rows written under `old_header` with their fields put in the order of `columns`, when the two
+// hold the same columns in another order (a code change that reorders, say, the end/* columns);
+// empty otherwise. A row with another field count is dropped.
+std::vector<std::string> Reordered(const std::vector<std::string>& rows,
+                                   const std::string& old_header,
+                                   const std::vector<std::string>& columns) {
+  const std::vector<std::string> old_columns = Split(old_header);
+  if (old_columns.size() != columns.size()) return {};
+  std::vector<size_t> source(columns.size());
+  for (size_t i = 0; i < columns.size(); ++i) {
+    const auto it = std::find(old_columns.begin(), old_columns.end(), columns[i]);
+    if (it == old_columns.end()) return {};
+    source[i] = static_cast<size_t>(it - old_columns.begin());
+  }
+  std::vector<std::string> out;
+  for (const std::string& row : rows) {
+    const std::vector<std::string> fields = Split(row);
+    if (fields.size() != columns.size()) continue;
+    std::string line;
+    for (size_t i = 0; i < columns.size(); ++i) line += (i ? "," : "") + fields[source[i]];
+    out.push_back(line);
+  }
+  return out;
+}
+
 }  // namespace
 
 MetricsLog::MetricsLog(const std::string& path, const std::vector<std::string>& episode_names,
@@ -63,6 +99,9 @@ MetricsLog::MetricsLog(const std::string& path, const std::vector<std::string>& 
     if (!lines.empty() && !last_line_complete) lines.pop_back();  // cut by a kill mid-write
     const bool same_header = !lines.empty() && lines[0] == header;
     if (resumed_iteration > 0 && same_header) rows = RowsThrough(lines, resumed_iteration);
+    if (resumed_iteration > 0 && !same_header && !lines.empty()) {
+      rows = Reordered(RowsThrough(lines, resumed_iteration), lines[0], columns_);
+    }
     const bool keep_as_is = same_header && last_line_complete && rows.size() + 1 == lines.size();
     if (!keep_as_is) {
       std::filesystem::rename(path, FreeOldName(path));  // replaced or trimmed: keep it whole

@@ -13,7 +13,8 @@ namespace hmloco::app {
 class MetricsLog {
  public:
   // A new run (resumed_iteration 0) starts a new file. A resume at iteration N keeps the rows
-  // of iterations 1..N of an existing file with the same header and appends after them; rows
+  // of iterations 1..N of an existing file with the same header (or the same columns in another
+  // order: those rows are rewritten in the new order) and appends after them; rows
   // written after the checkpoint (a run killed between two saves, or a resume from an older
   // model_N.h5) are dropped from it, so no iteration appears twice. Whatever is replaced (an
   // existing file of another header, or the rows dropped) is kept whole as metrics.csv.old (or

@@ -121,9 +121,11 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
   c.SetString("robot.base_body", config.robot.base_body);
   c.SetString("model_checksum", spec.model_checksum);
   c.SetString("model_checksum_covers",
-              "RobotModelChecksum: FNV-1a 64 of the robot bodies' pose, mass and inertia, joints' "
-              "type, axis and range, dofs' damping, armature and friction loss, actuators' range "
-              "and gear, collision geoms' type, size, pose and friction (as float32)");
+              "RobotModelChecksum (envs/model_checksum.h): FNV-1a 64 of the robot bodies' tree, "
+              "pose, mass and inertia; joints' type, axis, position, range, stiffness, reference; "
+              "dofs' damping, armature, friction loss; actuators' joint, range, gear, dynamics / "
+              "gain / bias types and parameters; collision geoms' type, size, pose, friction, "
+              "condim, contact filter, priority, solref, solimp, margin, gap (as float32)");
   c.SetDouble("physics_dt", spec.physics_dt);
   c.SetDouble("decimation", spec.decimation);
   c.SetDouble("control_hz", 1.0 / spec.step_dt);
@@ -136,11 +138,17 @@ rl::CheckpointContract MakePolicyContract(const VecEnv& env) {
   AddGroup("critic", config.critic_obs, spec.critic_terms, spec.critic_slices,
            spec.critic_obs_dim, &c);
   AddScene(env.model(), &c);
+  // hmloco's closed-form sphere-heightfield contacts replace MuJoCo's (envs/
+  // sphere_heightfield_collision.h): physics a deployer in plain MuJoCo does not get.
+  c.SetDouble("scene.analytic_sphere_hfield_contacts", config.sim.analytic_sphere_hfield ? 1 : 0);
   const CommandConfig& cmd = config.commands;
   c.SetVector("commands.vx_range", {cmd.vx_min, cmd.vx_max});
   c.SetVector("commands.vy_range", {cmd.vy_min, cmd.vy_max});
   c.SetVector("commands.wz_range", {cmd.wz_min, cmd.wz_max});
   c.SetDouble("commands.resample_s", cmd.resample_s);
+  c.SetDouble("commands.standing_share", cmd.standing_share);
+  c.SetDouble("commands.heading_mode", cmd.heading_mode ? 1 : 0);
+  c.SetDouble("commands.heading_stiffness", cmd.heading_stiffness);
   c.SetDouble("episode_length_s", config.episode_length_s);
   c.SetDouble("reset.spawn_height", config.robot.spawn_height);
   c.SetString("reset.state",
@@ -203,6 +211,15 @@ bool Equal(const rl::CheckpointContract::Value& a, const rl::CheckpointContract:
 
 namespace {
 
+// Checksums of another scheme (a file written before the covered arrays changed) hash other
+// things: not comparable, so not compared.
+bool SameChecksumScheme(const rl::CheckpointContract::Value& a,
+                        const rl::CheckpointContract::Value& b) {
+  const auto* x = std::get_if<std::string>(&a);
+  const auto* y = std::get_if<std::string>(&b);
+  return x && y && x->substr(0, x->rfind(':')) == y->substr(0, y->rfind(':'));
+}
+
 std::vector<std::string> Mismatches(const rl::CheckpointContract& policy,
                                     const rl::CheckpointContract& env,
                                     std::initializer_list<const char*> keys) {
@@ -210,6 +227,7 @@ std::vector<std::string> Mismatches(const rl::CheckpointContract& policy,
   for (const char* key : keys) {
     const auto a = policy.values().find(key), b = env.values().find(key);
     if (a == policy.values().end() || b == env.values().end()) continue;
+    if (std::string(key) == "model_checksum" && !SameChecksumScheme(a->second, b->second)) continue;
     if (!Equal(a->second, b->second)) {
       mismatches.push_back(std::string(key) + " is " + Text(a->second) + " in the policy, " +
                            Text(b->second) + " in the env");
@@ -218,10 +236,41 @@ std::vector<std::string> Mismatches(const rl::CheckpointContract& policy,
   return mismatches;
 }
 
+// Files written before the contract listed only the kept terms hold every configured term,
+// e.g. a "heightmap" the blind group dropped: their term lists, cut to the terms in their own
+// slices, say what those files' policies see.
+rl::CheckpointContract KeptTermsOnly(const rl::CheckpointContract& c) {
+  const auto& v = c.values();
+  if (!v.count("obs.policy.terms") || !v.count("obs.policy.slice_names")) return c;
+  const auto& terms = c.GetStrings("obs.policy.terms");
+  std::vector<std::string> sliced;
+  for (const std::string& s : c.GetStrings("obs.policy.slice_names")) {
+    sliced.push_back(s.substr(0, s.find('@')));
+  }
+  rl::CheckpointContract kept = c;
+  std::vector<std::string> names;
+  std::vector<double> scale, clip;
+  const bool has_scale = v.count("obs.policy.term_scale") &&
+                         c.GetVector("obs.policy.term_scale").size() == terms.size();
+  const bool has_clip = v.count("obs.policy.term_clip") &&
+                        c.GetVector("obs.policy.term_clip").size() == terms.size();
+  for (size_t i = 0; i < terms.size(); ++i) {
+    if (std::find(sliced.begin(), sliced.end(), terms[i]) == sliced.end()) continue;
+    names.push_back(terms[i]);
+    if (has_scale) scale.push_back(c.GetVector("obs.policy.term_scale")[i]);
+    if (has_clip) clip.push_back(c.GetVector("obs.policy.term_clip")[i]);
+  }
+  kept.SetStrings("obs.policy.terms", names);
+  if (has_scale) kept.SetVector("obs.policy.term_scale", scale);
+  if (has_clip) kept.SetVector("obs.policy.term_clip", clip);
+  return kept;
+}
+
 }  // namespace
 
-std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy,
+std::vector<std::string> ContractMismatches(const rl::CheckpointContract& policy_file,
                                             const rl::CheckpointContract& env) {
+  const rl::CheckpointContract policy = KeptTermsOnly(policy_file);
   return Mismatches(policy, env,
                     {"joint_names", "default_joint_pos", "action_scale", "kp", "kd",
                      "torque_limit", "physics_dt", "decimation", "gait_period_s",

@@ -48,6 +48,12 @@ std::string RobotModelChecksum(const mjModel* m) {
     h.AddReals(m->jnt_pos + 3 * j, 3);
     h.AddReals(m->jnt_axis + 3 * j, 3);
     h.AddReals(m->jnt_range + 2 * j, 2);
+    h.AddReals(m->jnt_stiffness + j, 1);
+    // The joint's reference position (qpos0) for hinge / slide joints; a free joint's is the
+    // body's initial pose, already hashed.
+    if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) {
+      h.AddReals(m->qpos0 + m->jnt_qposadr[j], 1);
+    }
   }
   for (int i = 0; i < m->nv; ++i) {
     h.AddReals(m->dof_damping + i, 1);
@@ -59,6 +65,12 @@ std::string RobotModelChecksum(const mjModel* m) {
     h.AddInt(m->actuator_ctrllimited[a]);
     h.AddReals(m->actuator_ctrlrange + 2 * a, 2);
     h.AddReals(m->actuator_gear + 6 * a, 6);
+    // A motor (the control law's ctrl = torque / gear) and not, say, a position servo.
+    h.AddInt(m->actuator_dyntype[a]);
+    h.AddInt(m->actuator_gaintype[a]);
+    h.AddInt(m->actuator_biastype[a]);
+    h.AddReals(m->actuator_gainprm + mjNGAIN * a, mjNGAIN);
+    h.AddReals(m->actuator_biasprm + mjNBIAS * a, mjNBIAS);
   }
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] == 0) continue;  // the terrain and anything else fixed to the world
@@ -70,9 +82,17 @@ std::string RobotModelChecksum(const mjModel* m) {
     h.AddReals(m->geom_pos + 3 * g, 3);
     h.AddReals(m->geom_quat + 4 * g, 4);
     h.AddReals(m->geom_friction + 3 * g, 3);
+    h.AddInt(m->geom_contype[g]);
+    h.AddInt(m->geom_conaffinity[g]);
+    h.AddInt(m->geom_priority[g]);
+    h.AddReals(m->geom_solref + mjNREF * g, mjNREF);
+    h.AddReals(m->geom_solimp + mjNIMP * g, mjNIMP);
+    h.AddReals(m->geom_margin + g, 1);
+    h.AddReals(m->geom_gap + g, 1);
   }
   char text[40];
-  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(h.value()));
+  std::snprintf(text, sizeof text, "%s:%016llx", kRobotModelChecksumScheme,
+                static_cast<unsigned long long>(h.value()));
   return text;
 }
 

@@ -10,6 +10,7 @@
 #include "app/cli_checks.h"
 #include "app/commands/command.h"
 #include "app/run_directory.h"
+#include "envs/heightmap/heightmap_grid.h"
 #include "perception/eds/eds_benchmark.h"
 
 namespace hmloco::app {
@@ -26,6 +27,8 @@ struct BenchEdsOptions {
 
 void RunBenchEds(const BenchEdsOptions& o) {
   eds::EdsBenchmarkConfig bench;
+  const HeightmapGrid grid = HeightmapGrid::FromConfig(HeightmapConfig{});  // the default env's
+  bench.model.grid = {grid.nx, grid.ny};
   bench.batch_envs = kBatchEnvs;
   bench.seq_len = o.seq_len;
   bench.seq_batch = o.seq_batch;

@@ -16,6 +16,9 @@
 #include <sstream>
 #include <variant>
 
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
 #include "app/atomic_file.h"
 #include "app/checkpoint_config.h"
 #include "app/commands/command.h"
@@ -29,7 +32,8 @@
 namespace hmloco::app {
 namespace {
 
-// A contract value as text: numbers with every digit, lists comma-separated.
+// A contract value as text: strings as they are, numbers with every digit, lists as JSON arrays
+// (term definitions contain commas, so a list must be parseable: json.loads in Python).
 std::string ContractText(const rl::CheckpointContract::Value& value) {
   auto number = [](double v) {
     char buffer[32];
@@ -38,13 +42,12 @@ std::string ContractText(const rl::CheckpointContract::Value& value) {
   };
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
   if (const auto* d = std::get_if<double>(&value)) return number(*d);
-  std::ostringstream out;
   if (const auto* v = std::get_if<std::vector<double>>(&value)) {
-    for (size_t i = 0; i < v->size(); ++i) out << (i ? "," : "") << number((*v)[i]);
-  } else if (const auto* v = std::get_if<std::vector<std::string>>(&value)) {
-    for (size_t i = 0; i < v->size(); ++i) out << (i ? "," : "") << (*v)[i];
+    std::string out = "[";
+    for (size_t i = 0; i < v->size(); ++i) out += (i ? ", " : "") + number((*v)[i]);
+    return out + "]";
   }
-  return out.str();
+  return nlohmann::json(std::get<std::vector<std::string>>(value)).dump();
 }
 
 void WriteOnnx(const std::string& out, const ActorCritic& policy, const rl::CheckpointInfo& info,
@@ -68,15 +71,30 @@ rl::CheckpointContract RefreshedContract(const ActorCritic& policy, const rl::Ch
                                          const std::string& checkpoint) {
   const AppConfig config = LoadCheckpointConfig(checkpoint, "", {"env.num_envs=1"});
   const auto env = MakeVecEnv(config);
-  RequirePolicyFitsEnv(policy, info.contract, checkpoint, *env);
+  try {
+    RequirePolicyFitsEnv(policy, info.contract, checkpoint, *env);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) +
+                             "\n(export-policy --keep-contract copies the stored contract as it is)");
+  }
   rl::CheckpointContract contract = info.contract;
   const rl::CheckpointContract current = MakePolicyContract(*env);
+  std::vector<std::string> added;
   for (const auto& [key, value] : current.values()) {
+    if (!contract.Has(key)) added.push_back(key);
     if (const auto* v = std::get_if<std::string>(&value)) contract.SetString(key, *v);
     if (const auto* v = std::get_if<double>(&value)) contract.SetDouble(key, *v);
     if (const auto* v = std::get_if<std::vector<double>>(&value)) contract.SetVector(key, *v);
     if (const auto* v = std::get_if<std::vector<std::string>>(&value)) contract.SetStrings(key, *v);
   }
+  // Keys the stored contract lacked (e.g. model_checksum, torque_limit of an older file) are
+  // taken from this code's env, unchecked: say so, in the log and in the file.
+  if (!added.empty()) {
+    std::string keys;
+    for (const std::string& k : added) keys += (keys.empty() ? "" : ", ") + k;
+    spdlog::info("{}: contract keys added from the current code and config: {}", checkpoint, keys);
+  }
+  contract.SetString("contract_written_by", CodeVersion());
   return contract;
 }
 

@@ -127,8 +127,10 @@ void RunTrain(const TrainOptions& o) {
     const std::vector<std::string> mismatches =
         ActionMismatches(rl::ReadCheckpointInfo(o.init_from).contract, contract);
     if (!mismatches.empty()) {
+      std::string text;
+      for (const std::string& m : mismatches) text += "\n  " + m;
       throw std::runtime_error(o.init_from + ": --init-from copies a policy whose actions mean "
-                               "something else in " + target + ": " + mismatches.front());
+                               "something else in " + target + ":" + text);
     }
     warm_start_summary = rl::InitFromPolicy(o.init_from, contract, target,
                                             &runner.actor_critic(), o.init_zero).Summary();

@@ -25,7 +25,7 @@
 namespace hmloco::eds {
 
 struct EdsBenchmarkConfig {
-  EdsConfig model;       // default: fused depth + LiDAR
+  EdsConfig model;       // fused depth + LiDAR; the caller sets model.grid
   int batch_envs = 64;   // batched inference
   int seq_len = 32;      // training: T
   int seq_batch = 32;    // training: B

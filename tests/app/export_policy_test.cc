@@ -82,12 +82,24 @@ TEST(ExportPolicy, WritesTheContractAnewFromTheCheckpointsConfig) {
   const fs::path dir = fs::temp_directory_path() / "hmloco_export_policy_refresh_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
+  // The shipped flat walker as a file written before model_checksum and torque_limit existed.
   const std::string shipped = std::string(HMLOCO_SOURCE_DIR) + "/assets/policies/flat_walk.h5";
-  const std::string out = (dir / "policy.h5").string();
-  ASSERT_EQ(Cli({"export-policy", "--checkpoint", shipped, "--out", out}), 0);
   rl::CheckpointInfo before, after;
   const auto original = rl::LoadPolicy(shipped, &before);
+  rl::CheckpointInfo older = before;
+  older.contract = rl::CheckpointContract();
+  for (const auto& [key, value] : before.contract.values()) {
+    if (key == "model_checksum" || key == "torque_limit" || key == "contract_written_by") continue;
+    if (const auto* v = std::get_if<std::string>(&value)) older.contract.SetString(key, *v);
+    if (const auto* v = std::get_if<double>(&value)) older.contract.SetDouble(key, *v);
+    if (const auto* v = std::get_if<std::vector<double>>(&value)) older.contract.SetVector(key, *v);
+    if (const auto* v = std::get_if<std::vector<std::string>>(&value)) older.contract.SetStrings(key, *v);
+  }
+  const std::string old_file = (dir / "older.h5").string(), out = (dir / "policy.h5").string();
+  rl::SaveCheckpoint(old_file, *original, nullptr, older);
+  ASSERT_EQ(Cli({"export-policy", "--checkpoint", old_file, "--out", out}), 0);
   const auto exported = rl::LoadPolicy(out, &after);
+  before = older;
   // Every stored key keeps its value (the refresh adds, it does not reinterpret); prose (a
   // string with a space: the control law's or a term's wording) may be reworded...
   auto is_prose = [](const rl::CheckpointContract::Value& v) {
@@ -101,7 +113,8 @@ TEST(ExportPolicy, WritesTheContractAnewFromTheCheckpointsConfig) {
     if (!is_prose(value)) EXPECT_EQ(after.contract.values().at(key), value) << key;
   }
   // ... the current code's keys are added ...
-  for (const char* key : {"model_checksum", "torque_limit", "obs.policy.term_definitions",
+  for (const char* key : {"model_checksum", "torque_limit", "contract_written_by",
+                          "obs.policy.term_definitions",
                           "scene.terrain_friction", "reset.state", "commands.vx_range"}) {
     EXPECT_TRUE(after.contract.Has(key)) << key;
   }

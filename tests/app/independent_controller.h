@@ -393,6 +393,10 @@ class IndependentController {
     if (c.Text("scene.terrain_geom") != "plane") {
       c.Fail("scene.terrain_geom is not a plane: this controller handles flat-ground policies");
     }
+    if (c.Number("scene.analytic_sphere_hfield_contacts") != 0.0) {
+      c.Fail("the policy was trained with hmloco's analytic sphere-heightfield contacts; this "
+             "controller has MuJoCo's own");
+    }
     const std::filesystem::path robot =
         std::filesystem::absolute(std::filesystem::path(repo_root) / c.Text("robot.mjcf"));
     if (!std::filesystem::is_regular_file(robot)) c.Fail("no robot MJCF " + robot.string());
@@ -427,6 +431,18 @@ class IndependentController {
     mjModel* m = mj_loadXML(scene.c_str(), vfs.get(), error, sizeof(error));
     mj_deleteVFS(vfs.get());
     if (!m) c.Fail("MuJoCo cannot load the scene with " + robot.string() + ": " + error);
+    // The remaining options and floor settings, set on the compiled model as they are stored.
+    m->opt.tolerance = c.Number("scene.tolerance");
+    m->opt.impratio = c.Number("scene.impratio");
+    m->opt.noslip_iterations = static_cast<int>(std::lround(c.Number("scene.noslip_iterations")));
+    m->opt.mpr_iterations = static_cast<int>(std::lround(c.Number("scene.mpr_iterations")));
+    m->opt.disableflags = static_cast<int>(std::lround(c.Number("scene.disableflags")));
+    m->opt.enableflags = static_cast<int>(std::lround(c.Number("scene.enableflags")));
+    const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
+    m->geom_margin[floor] = c.Number("scene.terrain_margin");
+    m->geom_gap[floor] = c.Number("scene.terrain_gap");
+    m->geom_solmix[floor] = c.Number("scene.terrain_solmix");
+    m->geom_priority[floor] = static_cast<int>(std::lround(c.Number("scene.terrain_priority")));
     model_.reset(m);
     data_.reset(mj_makeData(m));
   }

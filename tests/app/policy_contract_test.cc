@@ -10,6 +10,7 @@
 
 #include "app/config/app_config.h"
 #include "app/env_factory.h"
+#include "envs/model_checksum.h"
 #include "tests/test_support.h"
 
 namespace hmloco::app {
@@ -50,15 +51,20 @@ TEST(PolicyContract, NamesAnotherRobotModelAndTorqueLimits) {
   const auto env = SmallEnv();
   const rl::CheckpointContract env_contract = MakePolicyContract(*env);
   rl::CheckpointContract policy = env_contract;
-  policy.SetString("model_checksum", "fnv1a64:0000000000000000");
+  const std::string other_robot = std::string(kRobotModelChecksumScheme) + ":0000000000000000";
+  policy.SetString("model_checksum", other_robot);
   std::vector<double> limits = std::get<std::vector<double>>(env_contract.values().at("torque_limit"));
   limits[3] *= 0.5;
   policy.SetVector("torque_limit", limits);
   const std::vector<std::string> mismatches = ContractMismatches(policy, env_contract);
   ASSERT_EQ(mismatches.size(), 2u);
   EXPECT_NE(mismatches[0].find("torque_limit"), std::string::npos) << mismatches[0];
-  EXPECT_NE(mismatches[1].find("model_checksum is 'fnv1a64:0000000000000000' in the policy"),
+  EXPECT_NE(mismatches[1].find("model_checksum is '" + other_robot + "' in the policy"),
             std::string::npos) << mismatches[1];
+  // A checksum of another scheme hashes other arrays: not compared.
+  rl::CheckpointContract older_scheme = env_contract;
+  older_scheme.SetString("model_checksum", "fnv1a64:0123456789abcdef");
+  EXPECT_TRUE(ContractMismatches(older_scheme, env_contract).empty());
   // A file written before these keys existed is not compared on them.
   rl::CheckpointContract old_file;
   for (const auto& [key, value] : env_contract.values()) {

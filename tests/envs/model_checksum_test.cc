@@ -24,7 +24,9 @@ MjModelPtr G1Scene(const std::string& terrain_mode) {
 TEST(RobotModelChecksum, IsTheSameRobotOnAnyTerrain) {
   const MjModelPtr plane = G1Scene("plane"), tiles = G1Scene("curriculum");
   const std::string checksum = RobotModelChecksum(plane.get());
-  EXPECT_TRUE(std::regex_match(checksum, std::regex("fnv1a64:[0-9a-f]{16}"))) << checksum;
+  EXPECT_TRUE(std::regex_match(checksum, std::regex(std::string(kRobotModelChecksumScheme) +
+                                                    ":[0-9a-f]{16}")))
+      << checksum;
   EXPECT_EQ(RobotModelChecksum(tiles.get()), checksum);
   // A rebuilt model hashes the same (no pointers, no uninitialised bytes).
   EXPECT_EQ(RobotModelChecksum(G1Scene("plane").get()), checksum);
@@ -40,6 +42,12 @@ TEST(RobotModelChecksum, ChangesWithEachCoveredProperty) {
       {"a dof's damping", [](mjModel* m) { m->dof_damping[8] += 0.1; }},
       {"a dof's armature", [](mjModel* m) { m->dof_armature[8] += 0.01; }},
       {"an actuator's range", [](mjModel* m) { m->actuator_ctrlrange[1] *= 0.9; }},
+      {"a motor turned position servo", [](mjModel* m) {
+         m->actuator_gaintype[2] = mjGAIN_FIXED;
+         m->actuator_biastype[2] = mjBIAS_AFFINE;
+         m->actuator_biasprm[mjNBIAS * 2 + 1] = -50.0;
+       }},
+      {"a joint's stiffness", [](mjModel* m) { m->jnt_stiffness[5] += 1.0; }},
       {"a collision geom's friction", [](mjModel* m) {
          for (int g = 0; g < m->ngeom; ++g) {
            if (m->geom_bodyid[g] > 0 && m->geom_contype[g] != 0) {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/heightmap/grid_shape.h"
 #include "perception/dataset/dataset_reader.h"
 #include "perception/eds/eds_model.h"
 #include "perception/eds/evaluation/heightmap_metrics.h"
