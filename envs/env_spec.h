@@ -26,7 +26,7 @@ struct EnvSpec {
   int policy_obs_dim = 0, critic_obs_dim = 0;
   std::vector<ObservationSlice> policy_slices, critic_slices;
   std::vector<ObservationTermSpec> policy_terms, critic_terms;  // as the groups kept them
-  std::vector<double> torque_limits;  // N m per joint (the actuators' ctrlrange), action order
+  std::vector<double> torque_limits;  // N m per joint (|gear| x the actuator's ctrlrange bound), action order
   std::string model_checksum;         // RobotModelChecksum of the built model
   bool heightmap_enabled = false;
   std::string heightmap_source;
