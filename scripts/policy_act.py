@@ -32,7 +32,7 @@ def load_actor(path):
         spec = f["policy"].attrs
         activation = ACTIVATIONS[text(spec["activation"])]
         group = f["actor"]
-        # Datasets "<index>.weight" (out, in) and "<index>.bias" (out, 1), in layer order.
+        # Datasets "<index>.weight" (out, in) and "<index>.bias" (out,) (format_version 1: (out, 1)).
         indices = sorted({int(name.split(".")[0]) for name in group.keys()})
         layers = [(group[f"{i}.weight"][()].astype(np.float64),
                    group[f"{i}.bias"][()].reshape(-1).astype(np.float64)) for i in indices]

@@ -35,12 +35,6 @@ void Prefix(const std::string& prefix, std::vector<nn::Param> params, std::vecto
   }
 }
 
-std::vector<nn::NamedTensor> Named(const std::vector<nn::Param>& params) {
-  std::vector<nn::NamedTensor> named;
-  for (const nn::Param& p : params) named.emplace_back(p.name, p.value);
-  return named;
-}
-
 }  // namespace
 
 EdsModel::EdsModel(const EdsConfig& config, uint64_t seed) : config_(config) {
@@ -265,7 +259,7 @@ void EdsModel::Save(const std::string& file) {
     H5::Group fn = h5.createGroup("fusion_norm");
     nn::SaveParameters(fn, *fusion_norm_);
     H5::Group gru = h5.createGroup("gru");
-    nn::SaveTensors(gru, Named(gru_->Parameters()));
+    nn::SaveParameterTensors(gru, gru_->Parameters());
     H5::Group head = h5.createGroup("head");
     nn::SaveParameters(head, *head_);
   });
@@ -319,7 +313,7 @@ std::unique_ptr<EdsModel> EdsModel::Load(const std::string& file) {
     }
     nn::LoadParameters(h5.openGroup("fusion_linear"), *model->fusion_linear_, file);
     nn::LoadParameters(h5.openGroup("fusion_norm"), *model->fusion_norm_, file);
-    nn::LoadTensors(h5.openGroup("gru"), Named(model->gru_->Parameters()), file);
+    nn::LoadParameterTensors(h5.openGroup("gru"), model->gru_->Parameters(), file);
     nn::LoadParameters(h5.openGroup("head"), *model->head_, file);
     return model;
   } catch (const H5::Exception& e) {

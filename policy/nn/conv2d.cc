@@ -100,7 +100,10 @@ const Matrix& Conv2d::Backward(const Matrix& grad_out) {
 }
 
 std::vector<Param> Conv2d::Parameters() {
-  return {{"weight", &weight_, &weight_grad_}, {"bias", &bias_, &bias_grad_}};
+  const ConvGeometry& g = geometry_;
+  return {{"weight", &weight_, &weight_grad_, {out_channels(), g.channels, g.kernel, g.kernel},
+           ConvSettings(g)},
+          {"bias", &bias_, &bias_grad_, {out_channels()}}};
 }
 
 }  // namespace HMLOCO_NN_NAMESPACE

@@ -75,7 +75,13 @@ const Matrix& ConvTranspose2d::Backward(const Matrix& grad_out) {
 }
 
 std::vector<Param> ConvTranspose2d::Parameters() {
-  return {{"weight", &weight_, &weight_grad_}, {"bias", &bias_, &bias_grad_}};
+  const ConvGeometry& g = geometry_;
+  std::vector<std::pair<std::string, int>> settings = ConvSettings(g);
+  settings.emplace_back("output_padding_height", output_padding_height());
+  settings.emplace_back("output_padding_width", output_padding_width());
+  return {{"weight", &weight_, &weight_grad_, {in_channels(), out_channels(), g.kernel, g.kernel},
+           settings},
+          {"bias", &bias_, &bias_grad_, {out_channels()}}};
 }
 
 }  // namespace HMLOCO_NN_NAMESPACE

@@ -184,10 +184,11 @@ void GruCell::Step(const ConstMatrixRef& x, MatrixRef h) {
 }
 
 std::vector<Param> GruCell::Parameters(const std::string& suffix) {
-  return {{"weight_ih" + suffix, &weight_ih_, &weight_ih_grad_},
+  const int gates = 3 * hidden_;
+  return {{"weight_ih" + suffix, &weight_ih_, &weight_ih_grad_},  // (3H, in) as PyTorch's
           {"weight_hh" + suffix, &weight_hh_, &weight_hh_grad_},
-          {"bias_ih" + suffix, &bias_ih_, &bias_ih_grad_},
-          {"bias_hh" + suffix, &bias_hh_, &bias_hh_grad_}};
+          {"bias_ih" + suffix, &bias_ih_, &bias_ih_grad_, {gates}},
+          {"bias_hh" + suffix, &bias_hh_, &bias_hh_grad_, {gates}}};
 }
 
 void GruCell::ZeroGrad() {

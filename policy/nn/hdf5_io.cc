@@ -164,30 +164,44 @@ template Eigen::VectorXd ReadVector<double>(const H5::Group&, const std::string&
 
 void ReadMatrixInto(const H5::Group& group, const std::string& name, const std::string& source,
                     Matrix* dst) {
-  std::vector<hsize_t> dims;
-  const H5::DataSet dataset = OpenFloatDataset(group, name, source, &dims);
-  const std::vector<hsize_t> expected = {static_cast<hsize_t>(dst->rows()),
-                                         static_cast<hsize_t>(dst->cols())};
-  if (dims != expected) {
-    Fail(source, "dataset '" + ObjectPath(group, name) + "' has shape " + ShapeText(dims) +
-                     ", expected " + ShapeText(expected));
+  ReadParamInto(group, {name, dst}, source, dst);
+}
+
+namespace {
+
+std::vector<hsize_t> MatrixDims(const Matrix& m) {
+  return {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())};
+}
+
+// The shape a file stores p in: its torch shape when it has one, else the matrix's.
+std::vector<hsize_t> FileDims(const Param& p) {
+  if (p.torch_shape.empty()) return MatrixDims(*p.value);
+  return {p.torch_shape.begin(), p.torch_shape.end()};
+}
+
+void CheckSettings(const H5::DataSet& dataset, const Param& p, const std::string& source,
+                   const std::string& path) {
+  for (const auto& [key, value] : p.settings) {
+    if (!dataset.attrExists(key)) continue;  // format_version 1 recorded none
+    const int64_t stored = ReadIntAttribute(dataset, key, source);
+    if (stored != value) {
+      Fail(source, "dataset '" + path + "' was written by a layer with " + key + " = " +
+                       std::to_string(stored) + ", the model being loaded has " +
+                       std::to_string(value));
+    }
   }
-  *dst = ReadRowMajor<Scalar>(dataset, dims[0], dims[1], source, ObjectPath(group, name));
 }
 
-void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors) {
-  for (const auto& [name, m] : tensors) WriteMatrix(group, name, *m);
-}
-
-void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors,
-                 const std::string& source, bool allow_extra) {
-  // Names first (missing, then unexpected), shapes after: an architecture mismatch is reported
-  // as the missing layer rather than as the first differing shape.
+// Names first (missing, then unexpected), shapes after: an architecture mismatch is reported
+// as the missing layer rather than as the first differing shape. Everything is read into
+// temporaries first, so a failure leaves the tensors unchanged.
+void LoadParams(const H5::Group& group, const std::vector<Param>& params,
+                const std::string& source, bool allow_extra) {
   std::set<std::string> expected;
-  for (const auto& t : tensors) {
-    expected.insert(t.first);
-    if (!group.nameExists(t.first) || group.childObjType(t.first) != H5O_TYPE_DATASET) {
-      Fail(source, "missing dataset '" + ObjectPath(group, t.first) + "'");
+  for (const Param& p : params) {
+    expected.insert(p.name);
+    if (!group.nameExists(p.name) || group.childObjType(p.name) != H5O_TYPE_DATASET) {
+      Fail(source, "missing dataset '" + ObjectPath(group, p.name) + "'");
     }
   }
   if (!allow_extra) {
@@ -199,20 +213,71 @@ void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors
       }
     }
   }
-  // Read everything into temporaries first, so a failure leaves the tensors unchanged.
   std::vector<Matrix> values;
-  values.reserve(tensors.size());
-  for (const auto& [name, m] : tensors) {
-    values.push_back(Matrix(m->rows(), m->cols()));
-    ReadMatrixInto(group, name, source, &values.back());
+  values.reserve(params.size());
+  for (const Param& p : params) {
+    values.push_back(Matrix(p.value->rows(), p.value->cols()));
+    ReadParamInto(group, p, source, &values.back());
   }
-  for (size_t i = 0; i < tensors.size(); ++i) *tensors[i].second = std::move(values[i]);
+  for (size_t i = 0; i < params.size(); ++i) *params[i].value = std::move(values[i]);
+}
+
+std::vector<Param> AsParams(const std::vector<NamedTensor>& tensors) {
+  std::vector<Param> params;
+  for (const auto& [name, m] : tensors) params.push_back({name, m, nullptr});
+  return params;
+}
+
+}  // namespace
+
+void ReadParamInto(const H5::Group& group, const Param& p, const std::string& source,
+                   Matrix* dst) {
+  std::vector<hsize_t> dims;
+  const std::string path = ObjectPath(group, p.name);
+  const H5::DataSet dataset = OpenFloatDataset(group, p.name, source, &dims);
+  const std::vector<hsize_t> expected = FileDims(p);
+  if (dims != expected && dims != MatrixDims(*dst)) {
+    Fail(source, "dataset '" + path + "' has shape " + ShapeText(dims) + ", expected " +
+                     ShapeText(expected));
+  }
+  CheckSettings(dataset, p, source, path);
+  *dst = ReadRowMajor<Scalar>(dataset, dst->rows(), dst->cols(), source, path);
+}
+
+void SaveParameterTensors(H5::Group& group, const std::vector<Param>& params) {
+  for (const Param& p : params) {
+    const std::vector<hsize_t> dims = FileDims(p);
+    hsize_t count = 1;
+    for (hsize_t d : dims) count *= d;
+    if (count != static_cast<hsize_t>(p.value->size())) {
+      throw std::logic_error("parameter '" + p.name + "': torch shape " + ShapeText(dims) +
+                             " does not hold its " + std::to_string(p.value->rows()) + " x " +
+                             std::to_string(p.value->cols()) + " matrix");
+    }
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major =
+        *p.value;
+    WriteArray<Scalar>(group, p.name, row_major.data(), dims);
+    H5::DataSet dataset = group.openDataSet(p.name);
+    for (const auto& [key, value] : p.settings) WriteIntAttribute(dataset, key, value);
+  }
+}
+
+void LoadParameterTensors(const H5::Group& group, const std::vector<Param>& params,
+                          const std::string& source) {
+  LoadParams(group, params, source, /*allow_extra=*/false);
+}
+
+void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors) {
+  for (const auto& [name, m] : tensors) WriteMatrix(group, name, *m);
+}
+
+void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors,
+                 const std::string& source, bool allow_extra) {
+  LoadParams(group, AsParams(tensors), source, allow_extra);
 }
 
 void SaveParameters(H5::Group& group, Module& module) {
-  std::vector<NamedTensor> tensors;
-  for (Param& p : module.Parameters()) tensors.emplace_back(p.name, p.value);
-  SaveTensors(group, tensors);
+  SaveParameterTensors(group, module.Parameters());
   WriteIntAttribute(group, "format_version", kParameterFormatVersion);
   WriteStringAttribute(group, "module_type", module.TypeName());
 }
@@ -224,9 +289,7 @@ void LoadParameters(const H5::Group& group, Module& module, const std::string& s
                      std::to_string(version) + ", this build reads up to " +
                      std::to_string(kParameterFormatVersion));
   }
-  std::vector<NamedTensor> tensors;
-  for (Param& p : module.Parameters()) tensors.emplace_back(p.name, p.value);
-  LoadTensors(group, tensors, source, /*allow_extra=*/false);
+  LoadParams(group, module.Parameters(), source, /*allow_extra=*/false);
 }
 
 H5::Group OpenOrCreateGroup(H5::Group& parent, const std::string& name) {

@@ -4,9 +4,13 @@
 // Layout, readable with h5py: a module's parameters are datasets in one group (the caller picks
 // the group, e.g. "actor"), each named after the parameter path ("0.weight", "0.bias", ...),
 // plus the group attributes `format_version` (int, kParameterFormatVersion) and `module_type`
-// (TypeName()). Every matrix (rows x cols) is stored as a 2-D dataset of shape (rows, cols) in
-// HDF5's row-major order, so h5py reads a Linear weight as (out, in) and a bias as (out, 1) with
-// the same element values as W(i, j); vectors are 1-D. Data are written in the writer's Scalar
+// (TypeName()). A parameter is stored in PyTorch's shape (Param::torch_shape) with its elements
+// in HDF5's row-major order, so h5py reads a Linear weight as (out, in), a bias as (out,) and a
+// convolution weight as (C_out, C_in, k, k), each as torch's state_dict holds it; a convolution
+// weight carries its kernel_size / stride / padding / circular_width as integer attributes.
+// format_version 1 stored every parameter in its matrix shape (a bias (out, 1), a convolution
+// weight (C_out, C_in*k*k)), which still loads. Other matrices (optimizer state) are 2-D
+// (rows, cols); vectors are 1-D. Data are written in the writer's Scalar
 // (float32 from hmloco_nn_f32, float64 from hmloco_nn_f64); any float dataset is converted on
 // read, so both builds read both.
 //
@@ -29,7 +33,8 @@
 namespace hmloco::nn {
 inline namespace HMLOCO_NN_NAMESPACE {
 
-inline constexpr int kParameterFormatVersion = 1;
+// 1: every parameter in its matrix shape. 2: PyTorch shapes and convolution settings.
+inline constexpr int kParameterFormatVersion = 2;
 
 using NamedTensor = std::pair<std::string, Matrix*>;
 
@@ -40,7 +45,21 @@ void SaveParameters(H5::Group& group, Module& module);
 // a dataset is missing, a shape differs, or the group holds a dataset that is not a parameter.
 void LoadParameters(const H5::Group& group, Module& module, const std::string& source);
 
-// The same for any named matrices (e.g. Adam::StateTensors()), without format attributes. With
+// Parameters without the group's format attributes (e.g. a GRU held by a larger model): each
+// dataset in the Param's torch shape with its settings as integer attributes.
+void SaveParameterTensors(H5::Group& group, const std::vector<Param>& params);
+// Reads them back (every dataset must be one of params). A dataset may hold the torch shape or,
+// as format_version 1 wrote it, the matrix shape (a bias (out, 1), a convolution weight
+// (C_out, C_in*k*k)): the elements are the same. A recorded setting that differs from the
+// layer's (another stride, say) is an error naming the dataset.
+void LoadParameterTensors(const H5::Group& group, const std::vector<Param>& params,
+                          const std::string& source);
+// One parameter dataset into *dst (shaped as p.value), with the checks above.
+void ReadParamInto(const H5::Group& group, const Param& p, const std::string& source,
+                   Matrix* dst);
+
+// Any named matrices (e.g. Adam::StateTensors()), in their matrix shapes, without format
+// attributes. With
 // allow_extra = false a dataset in group that is not in `tensors` is an error.
 void SaveTensors(H5::Group& group, const std::vector<NamedTensor>& tensors);
 void LoadTensors(const H5::Group& group, const std::vector<NamedTensor>& tensors,

@@ -54,6 +54,13 @@ std::string ConvGeometry::ToString() const {
          (circular_width ? ", circular width)" : ")");
 }
 
+std::vector<std::pair<std::string, int>> ConvSettings(const ConvGeometry& g) {
+  return {{"kernel_size", g.kernel},
+          {"stride", g.stride},
+          {"padding", g.padding},
+          {"circular_width", g.circular_width ? 1 : 0}};
+}
+
 void Im2Col(const ConvGeometry& g, const Matrix& images, Matrix* patches) {
   const int batch = static_cast<int>(images.cols());
   const int ho = g.out_height(), wo = g.out_width(), k = g.kernel;

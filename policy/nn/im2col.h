@@ -18,6 +18,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "policy/nn/tensor.h"
 
@@ -40,6 +42,10 @@ struct ConvGeometry {
   void Validate(const std::string& who) const;
   std::string ToString() const;
 };
+
+// The geometry a model file records beside a convolution weight (Param::settings): kernel_size,
+// stride, padding, circular_width (0 / 1).
+std::vector<std::pair<std::string, int>> ConvSettings(const ConvGeometry& g);
 
 // images (in_size x batch) -> *patches (out_pixels*batch x patch_size), resized.
 void Im2Col(const ConvGeometry& g, const Matrix& images, Matrix* patches);

@@ -54,7 +54,7 @@ const Matrix& LayerNorm::Backward(const Matrix& grad_out) {
 }
 
 std::vector<Param> LayerNorm::Parameters() {
-  return {{"weight", &gain_, &gain_grad_}, {"bias", &bias_, &bias_grad_}};
+  return {{"weight", &gain_, &gain_grad_, {dim()}}, {"bias", &bias_, &bias_grad_, {dim()}}};
 }
 
 }  // namespace HMLOCO_NN_NAMESPACE

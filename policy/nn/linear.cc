@@ -47,7 +47,9 @@ const Matrix& Linear::Backward(const Matrix& grad_out) {
 }
 
 std::vector<Param> Linear::Parameters() {
-  return {{"weight", &weight_, &weight_grad_}, {"bias", &bias_, &bias_grad_}};
+  const int out = static_cast<int>(weight_.rows());
+  return {{"weight", &weight_, &weight_grad_},  // (out, in) as PyTorch's
+          {"bias", &bias_, &bias_grad_, {out}}};
 }
 
 }  // namespace HMLOCO_NN_NAMESPACE

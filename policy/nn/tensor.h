@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifdef HMLOCO_NN_DOUBLE
@@ -28,12 +29,18 @@ using Scalar = float;
 using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;  // (dim x batch)
 using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
-// A trainable tensor: value and gradient of the same shape. Parameters are stored as matrices
+// A trainable tensor: value and gradient of the same shape. Parameters are held as matrices
 // (a bias is (out x 1)). `name` is unique within its module ("weight", "bias", ...).
 struct Param {
   std::string name;
   Matrix* value = nullptr;
   Matrix* grad = nullptr;
+  // The tensor's PyTorch shape, in which files store it: a bias (out,), a convolution weight
+  // (C_out, C_in, k, k); the same elements as the matrix read row-major. Empty: (rows, cols).
+  std::vector<int> torch_shape = {};
+  // Layer settings a file records beside the tensor (integer attributes, e.g. stride) and a
+  // load compares with the layer being loaded.
+  std::vector<std::pair<std::string, int>> settings = {};
 };
 
 }  // namespace HMLOCO_NN_NAMESPACE

@@ -299,7 +299,7 @@ class IndependentController {
         activation_ != "identity") {
       errors.Fail("unknown activation '" + activation_ + "'");
     }
-    // Layers "<i>.weight" (out, in) and "<i>.bias" (out, 1), in the order of i.
+    // Layers "<i>.weight" (out, in) and "<i>.bias" (out,) ((out, 1) in format_version 1 files).
     const H5::Group actor = file.openGroup("actor");
     std::map<int, std::string> layers;
     for (hsize_t k = 0; k < actor.getNumObjs(); ++k) {

@@ -13,6 +13,8 @@
 #include <string>
 
 #include "policy/nn/adam.h"
+#include "policy/nn/conv2d.h"
+#include "policy/nn/conv_transpose2d.h"
 #include "policy/nn/layer_norm.h"
 #include "policy/nn/linear.h"
 #include "policy/nn/mlp.h"
@@ -87,14 +89,101 @@ TEST_F(Hdf5IoTest, LayoutIsRowMajorOutByIn) {
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 3; ++j) EXPECT_EQ(raw[i * 3 + j], lin.weight()(i, j));
   }
-  H5::DataSet bias = file.openDataSet("/actor/0.bias");
+  H5::DataSet bias = file.openDataSet("/actor/0.bias");  // (out,), as torch's state_dict
+  ASSERT_EQ(bias.getSpace().getSimpleExtentNdims(), 1);
   bias.getSpace().getSimpleExtentDims(dims);
   EXPECT_EQ(dims[0], 2u);
-  EXPECT_EQ(dims[1], 1u);
   EXPECT_TRUE(file.nameExists("/actor/1.weight"));  // LayerNorm gain, as torch names it
   const H5::Group group = file.openGroup("actor");
   EXPECT_EQ(ReadIntAttribute(group, "format_version", path_), kParameterFormatVersion);
   EXPECT_EQ(ReadStringAttribute(group, "module_type", path_), "Sequential");
+}
+
+// The rank and dims of dataset `path` in the saved file.
+std::vector<hsize_t> DatasetDims(const std::string& file_name, const std::string& path) {
+  H5::H5File file(file_name, H5F_ACC_RDONLY);
+  const H5::DataSpace space = file.openDataSet(path).getSpace();
+  std::vector<hsize_t> dims(static_cast<size_t>(space.getSimpleExtentNdims()));
+  space.getSimpleExtentDims(dims.data());
+  return dims;
+}
+
+Conv2dOptions SmallConv(int stride) {
+  Conv2dOptions o;
+  o.in_channels = 2;
+  o.out_channels = 3;
+  o.height = 8;
+  o.width = 6;
+  o.kernel = 3;
+  o.stride = stride;
+  o.padding = 1;
+  return o;
+}
+
+TEST_F(Hdf5IoTest, ConvolutionsAreStoredInTorchShapesWithTheirSettings) {
+  std::mt19937_64 rng(11);
+  Sequential a, b;
+  a.Emplace<Conv2d>(SmallConv(2), rng);
+  ConvTranspose2dOptions t;
+  t.in_channels = 3;
+  t.out_channels = 2;
+  t.out_height = 8;
+  t.out_width = 6;
+  a.Emplace<ConvTranspose2d>(t, rng);
+  b.Emplace<Conv2d>(SmallConv(2), rng);
+  b.Emplace<ConvTranspose2d>(t, rng);
+  Save(a);
+  EXPECT_EQ(DatasetDims(path_, "/actor/0.weight"), (std::vector<hsize_t>{3, 2, 3, 3}));  // (C_out, C_in, k, k)
+  EXPECT_EQ(DatasetDims(path_, "/actor/0.bias"), (std::vector<hsize_t>{3}));
+  EXPECT_EQ(DatasetDims(path_, "/actor/1.weight"), (std::vector<hsize_t>{3, 2, 3, 3}));  // (C_in, C_out, k, k)
+  {
+    H5::H5File file(path_, H5F_ACC_RDONLY);
+    const H5::DataSet w = file.openDataSet("/actor/0.weight");
+    EXPECT_EQ(ReadIntAttribute(w, "stride", path_), 2);
+    EXPECT_EQ(ReadIntAttribute(w, "padding", path_), 1);
+    EXPECT_EQ(ReadIntAttribute(w, "kernel_size", path_), 3);
+    EXPECT_EQ(ReadIntAttribute(file.openDataSet("/actor/1.weight"), "output_padding_height", path_),
+              1);
+  }
+  EXPECT_EQ(Load(b), "");
+  std::mt19937_64 rng_x(12);
+  const Matrix x = RandomMatrix(2 * 8 * 6, 3, rng_x);
+  EXPECT_EQ(b.Forward(x), a.Forward(x));
+}
+
+TEST_F(Hdf5IoTest, AnotherConvolutionStrideIsAnErrorNamingTheDataset) {
+  std::mt19937_64 rng(13);
+  Sequential saved, other;
+  saved.Emplace<Conv2d>(SmallConv(1), rng);
+  other.Emplace<Conv2d>(SmallConv(2), rng);  // the same tensor shapes
+  Save(saved);
+  const std::string error = Load(other);
+  EXPECT_TRUE(Contains(error, path_)) << error;
+  EXPECT_TRUE(Contains(error, "'/actor/0.weight' was written by a layer with stride = 1")) << error;
+  EXPECT_TRUE(Contains(error, "has 2")) << error;
+}
+
+// format_version 1 files (every shipped policy before version 2) hold each parameter in its matrix
+// shape: a bias (out, 1), a convolution weight (C_out, C_in*k*k), and no settings.
+TEST_F(Hdf5IoTest, FormatVersion1MatrixShapesStillLoad) {
+  std::mt19937_64 rng(14);
+  Sequential a, b;
+  a.Emplace<Conv2d>(SmallConv(2), rng);
+  a.Emplace<Linear>(3 * 4 * 3, 5, rng);
+  b.Emplace<Conv2d>(SmallConv(2), rng);
+  b.Emplace<Linear>(3 * 4 * 3, 5, rng);
+  {
+    H5::H5File file(path_, H5F_ACC_TRUNC);
+    H5::Group group = file.createGroup("actor");
+    for (const Param& p : a.Parameters()) WriteMatrix(group, p.name, *p.value);
+    WriteIntAttribute(group, "format_version", 1);
+    WriteStringAttribute(group, "module_type", "Sequential");
+  }
+  EXPECT_EQ(DatasetDims(path_, "/actor/0.bias"), (std::vector<hsize_t>{3, 1}));
+  EXPECT_EQ(Load(b), "");
+  std::mt19937_64 rng_x(15);
+  const Matrix x = RandomMatrix(2 * 8 * 6, 2, rng_x);
+  EXPECT_EQ(b.Forward(x), a.Forward(x));
 }
 
 TEST_F(Hdf5IoTest, WrongShapeNamesFileDatasetAndShapes) {
