@@ -1,7 +1,7 @@
-// Plain configuration structs of the environment. Filled from YAML by app/ (the only module that
-// reads YAML); every field here has a default equal to the documented default in
-// configs/env/default.yaml, and is validated where it is used (constructors throw
-// ConfigError naming the field).
+// Plain configuration structs of the environment. Their member initializers are the defaults;
+// app/config/env_config_fields.h lists each field's YAML key, range and meaning once, for reading,
+// writing and `hmloco env-info --fields`, and a test holds configs/env/default.yaml to these
+// defaults field by field. Constructors validate what they use (ConfigError naming the field).
 #pragma once
 
 #include <map>
@@ -147,7 +147,7 @@ struct EnvConfig {
   CommandConfig commands;
   std::vector<RewardTermConfig> rewards;
   ObservationGroupConfig policy_obs;
-  ObservationGroupConfig critic_obs;
+  ObservationGroupConfig critic_obs = {{}, 1, /*noise=*/false};  // the critic sees clean values
   TerminationConfig terminations;
 };
 

@@ -1,8 +1,14 @@
 // hmloco env-info: the resolved environment (dimensions, slices, grid, rewards, terrain).
-#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "app/commands/command.h"
+#include "app/config/app_config_fields.h"
+#include "app/config/env_config_loader.h"
 #include "app/env_factory.h"
 
 namespace hmloco::app {
@@ -94,6 +100,35 @@ void PrintText(const VecEnv& env) {
   std::cout << "\n";
 }
 
+// Every field of the config's tables (env and learning sections): key, resolved value, the
+// struct default where the value differs, the allowed values and the meaning.
+void PrintFields(AppConfig resolved) {
+  AppConfig defaults{resolved.doc, {}, {}, {}, {}, {}, {}, {}};
+  std::vector<FieldRow> rows, default_rows;
+  ListFields list_resolved(&rows), list_defaults(&default_rows);
+  Fields(list_resolved, resolved);
+  Fields(list_defaults, defaults);
+  size_t width = 0;
+  for (const FieldRow& r : rows) width = std::max(width, r.key.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const FieldRow& r = rows[i];
+    std::string value = r.value;
+    if (r.value != default_rows[i].value) value += "  (default " + default_rows[i].value + ")";
+    std::cout << std::left << std::setw(static_cast<int>(width) + 2) << r.key << value;
+    if (!r.constraint.empty()) std::cout << "  " << r.constraint;
+    if (!r.meaning.empty()) std::cout << "  # " << r.meaning;
+    std::cout << "\n";
+  }
+  std::cout << "rewards: a map of registry terms with their own parameters (hmloco env-info)\n";
+}
+
+// The env config as YAML with every field explicit (rewards as the config gives them).
+void PrintYaml(const EnvConfig& config) {
+  YAML::Emitter out;
+  out << WriteEnvConfig(config);
+  std::cout << out.c_str() << std::endl;
+}
+
 }  // namespace
 
 void AddEnvInfoCommand(CLI::App& app) {
@@ -101,9 +136,16 @@ void AddEnvInfoCommand(CLI::App& app) {
   auto options = std::make_shared<ConfigOptions>();
   auto json = std::make_shared<bool>(false);
   AddConfigOptions(cmd, options.get(), DefaultEnvConfigPath());
+  auto fields = std::make_shared<bool>(false);
+  auto yaml = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "print one JSON object");
-  cmd->callback([options, json]() {
+  cmd->add_flag("--fields", *fields,
+                "list every config key: value, default, allowed values, meaning");
+  cmd->add_flag("--yaml", *yaml, "print the env config with every field explicit");
+  cmd->callback([options, json, fields, yaml]() {
     const AppConfig config = options->Load();
+    if (*fields) return PrintFields(config);
+    if (*yaml) return PrintYaml(config.env);
     const auto env = MakeVecEnv(config);
     if (*json) {
       std::cout << SpecJson(*env).dump(2) << std::endl;

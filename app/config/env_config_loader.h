@@ -11,4 +11,8 @@ namespace hmloco::app {
 // keeping defaults for absent keys, and finishes each section (unknown keys are errors).
 void ReadEnvConfig(ConfigReader& root, EnvConfig* config);
 
+// The environment sections as YAML with every field of the tables explicit (struct defaults
+// included) and the rewards as configured: ReadEnvConfig of it gives `config` back.
+YAML::Node WriteEnvConfig(EnvConfig config);
+
 }  // namespace hmloco::app

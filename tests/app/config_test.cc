@@ -317,55 +317,11 @@ TEST(ConfigErrors, MissingFileSyntaxErrorAndCycle) {
   EXPECT_EQ(LoadAppConfig(empty, {}).env.num_envs, EnvConfig().num_envs);
 }
 
-// Every field of an EnvConfig as text (17 significant digits), to compare two configs.
+// Every field of an EnvConfig as text (the field tables' YAML), to compare two configs.
 std::string Describe(const EnvConfig& c) {
-  std::ostringstream o;
-  o << std::setprecision(17);
-  o << "env " << c.num_envs << " " << c.seed << " " << c.threads << " " << c.episode_length_s
-    << "\n";
-  const SimConfig& s = c.sim;
-  o << "sim " << s.dt << " " << s.decimation << " " << s.iterations
-    << " " << s.solver << " " << s.cone << "\n";
-  const RobotConfig& r = c.robot;
-  o << "robot " << r.mjcf << " " << r.action_scale << " " << r.spawn_height << " " << r.base_body
-    << " " << r.torso_body;
-  for (const auto& f : r.foot_bodies) o << " " << f;
-  for (const auto& j : r.joints) o << " (" << j.name << " " << j.default_pos << " " << j.kp << " " << j.kd << ")";
-  const TerrainConfig& t = c.terrain;
-  o << "\nterrain " << t.mode << " " << t.num_levels << " " << t.tile_size << " " << t.resolution
-    << " " << t.border << " " << t.seed << " " << t.slope_rise_min << " " << t.slope_rise_max
-    << " " << t.rough_min << " " << t.rough_max << " " << t.rough_cell << " " << t.step_min << " "
-    << t.step_max << " " << t.tread << " " << t.box_min << " " << t.box_max << " "
-    << t.box_size_min << " " << t.box_size_max << " " << t.platform << " " << t.curriculum << " "
-    << t.max_init_level;
-  for (const auto& type : t.types) o << " " << type;
-  for (int share : t.type_shares) o << " share " << share;
-  const HeightmapConfig& h = c.heightmap;
-  o << "\nheightmap " << h.enabled << " " << h.source << " " << h.length << " " << h.width << " "
-    << h.resolution << " " << h.offset_x << " " << h.missing_value << " " << h.clip << " "
-    << h.base_offset << " " << h.eds_model << " " << h.noise.std << " " << h.noise.offset_std
-    << " " << h.noise.outlier_prob << " " << h.noise.outlier_scale << " " << h.noise.dropout_prob
-    << " " << h.noise.drift_std << "\n";
-  const CommandConfig& m = c.commands;
-  o << "commands " << m.vx_min << " " << m.vx_max << " " << m.vy_min << " " << m.vy_max << " "
-    << m.wz_min << " " << m.wz_max << " " << m.resample_s << " " << m.standing_share << " "
-    << m.heading_mode << " " << m.heading_stiffness << "\n";
-  for (const auto& w : c.rewards) {
-    o << "reward " << w.name << " " << w.term << " " << w.weight;
-    for (const auto& [k, v] : w.params) o << " " << k << "=" << v;
-    for (const auto& [k, v] : w.string_params) o << " " << k << "=" << v;
-    o << "\n";
-  }
-  for (const ObservationGroupConfig* g : {&c.policy_obs, &c.critic_obs}) {
-    o << "obs " << g->history << " " << g->noise;
-    for (const auto& term : g->terms) {
-      o << " (" << term.name << " " << term.scale << " " << term.noise << " " << term.clip << ")";
-    }
-    o << "\n";
-  }
-  o << "terminations " << c.terminations.min_base_height << " " << c.terminations.max_tilt;
-  for (const auto& b : c.terminations.illegal_contact_bodies) o << " " << b;
-  return o.str();
+  YAML::Emitter out;
+  out << WriteEnvConfig(c);
+  return out.c_str();
 }
 
 EnvConfig ReadDocument(const YamlDocument& doc) {

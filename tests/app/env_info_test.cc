@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -149,6 +150,26 @@ TEST(EnvInfoBinary, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(k["heightmap"]["ny"], 8);   // 0.70 / 0.1 -> 7 cells
   EXPECT_EQ(k["heightmap"]["num_points"], 88);
   EXPECT_EQ(k["policy_obs_dim"], spec.policy_obs_dim - 165 + 88);
+}
+
+// --fields lists every key of the tables with its range and meaning, and the default beside a
+// value that differs; --yaml writes every field, and reads back to the same listing.
+TEST(EnvInfoBinary, FieldsListEveryKeyAndYamlReadsBack) {
+  const CommandResult fields = RunBinary("env-info --fields --set terrain.step_max=0.15 2>&1");
+  ASSERT_EQ(fields.status, 0) << fields.out;
+  for (const char* part : {"terrain.step_max", "0.15  (default 0.23)", "[0, 1]", "stair riser",
+                           "sim.solver", "newton | cg | pgs", "ppo.desired_kl",
+                           "observations.critic.noise", "runner.max_wall_clock_s"}) {
+    EXPECT_NE(fields.out.find(part), std::string::npos) << part << " missing in:\n" << fields.out;
+  }
+  const CommandResult yaml = RunBinary("env-info --yaml --set terrain.step_max=0.15 2>/dev/null");
+  ASSERT_EQ(yaml.status, 0) << yaml.out;
+  const std::string path = ::testing::TempDir() + "hmloco_env_info_yaml.yaml";
+  { std::ofstream(path) << yaml.out; }
+  const CommandResult again = RunBinary("env-info --fields --config " + path + " 2>&1");
+  ASSERT_EQ(again.status, 0) << again.out;
+  // The env sections match; the learning sections are not in --yaml (defaults on both sides).
+  EXPECT_EQ(again.out, fields.out);
 }
 
 TEST(EnvInfoBinary, ConfigErrorsExitNonZeroNamingTheSource) {

@@ -1,0 +1,160 @@
+// The env config's field tables (app/config/env_config_fields.h): the documented defaults in
+// configs/env/default.yaml equal the struct defaults field by field, the table's YAML reads back
+// to the same config, every field it lists is read, and the constraints it lists are enforced.
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/config/app_config.h"
+#include "app/config/app_config_fields.h"
+#include "app/config/env_config_loader.h"
+#include "tests/test_support.h"
+
+namespace hmloco::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<FieldRow> Rows(EnvConfig c) {
+  std::vector<FieldRow> rows;
+  ListFields list(&rows);
+  Fields(list, c);
+  return rows;
+}
+
+std::string WriteFile(const std::string& name, const std::string& text) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("hmloco_config_fields_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+std::string YamlText(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << node;
+  return out.c_str();
+}
+
+// The test that the struct comments promise: a default written in two places that disagree
+// (commands.vx_min was -1.0 in the struct and 0.0 in the YAML) fails here, naming the key.
+TEST(EnvConfigFields, DefaultYamlEqualsTheStructDefaultsFieldByField) {
+  const std::vector<FieldRow> yaml = Rows(LoadAppConfig(DefaultEnvConfigPath(), {}).env);
+  const std::vector<FieldRow> structs = Rows(EnvConfig());
+  ASSERT_EQ(yaml.size(), structs.size());
+  int compared = 0;
+  for (size_t i = 0; i < yaml.size(); ++i) {
+    ASSERT_EQ(yaml[i].key, structs[i].key);
+    if (yaml[i].constraint == "list") continue;  // joints, terms: data with no struct default
+    EXPECT_EQ(yaml[i].value, structs[i].value)
+        << yaml[i].key << ": configs/env/default.yaml has " << yaml[i].value
+        << ", envs/env_config.h " << structs[i].value;
+    ++compared;
+  }
+  EXPECT_GT(compared, 70);
+}
+
+TEST(EnvConfigFields, WrittenYamlReadsBackToTheSameConfig) {
+  for (const std::string config : {"configs/env/default.yaml", "configs/train/terrain_stage2.yaml"}) {
+    const EnvConfig loaded = LoadAppConfig(hmloco::testing::RepoPath(config), {}).env;
+    const std::string text = YamlText(WriteEnvConfig(loaded));
+    const EnvConfig again =
+        LoadAppConfig(WriteFile("written.yaml", text), {}).env;  // only the written fields
+    const std::vector<FieldRow> a = Rows(loaded), b = Rows(again);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].value, b[i].value) << config << ": " << a[i].key;
+    EXPECT_EQ(YamlText(WriteEnvConfig(again)), text) << config;  // joints, terms, rewards too
+  }
+}
+
+// A ranged field of the table: its bounds parsed back from the constraint text "[min, max]".
+bool RangeOf(const FieldRow& row, double* lo, double* hi) {
+  if (row.constraint.empty() || row.constraint[0] != '[') return false;
+  *lo = std::stod(row.constraint.substr(1));
+  *hi = std::stod(row.constraint.substr(row.constraint.find(',') + 1));
+  return true;
+}
+
+// The node of dotted `key` under root.
+YAML::Node At(YAML::Node root, const std::string& key) {
+  YAML::Node node = root;
+  size_t start = 0;
+  for (size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+    node.reset(node[key.substr(start, dot - start)]);
+  }
+  return node;
+}
+
+// Moves every ranged number of `rows` a little inside its range, in `node` (the YAML the rows
+// were listed from); returns how many.
+int MoveRangedNumbers(const std::vector<FieldRow>& rows, YAML::Node node) {
+  int moved = 0;
+  for (const FieldRow& row : rows) {
+    double lo = 0, hi = 0;
+    if (!RangeOf(row, &lo, &hi)) continue;
+    const std::string leaf = row.key.substr(row.key.rfind('.') + 1);
+    YAML::Node parent = At(node, row.key);
+    const bool is_int = row.value.find_first_of(".e") == std::string::npos;
+    const double v = std::stod(row.value);
+    if (is_int) {
+      parent[leaf] = static_cast<int>(v < hi ? v + 1 : v - 1);
+    } else {
+      const double step = std::min(1e-3 * (hi - lo), 0.01 * std::max(std::abs(v), 0.01));
+      parent[leaf] = v + step <= hi ? v + step : v - step;
+    }
+    ++moved;
+  }
+  return moved;
+}
+
+std::vector<FieldRow> AppRows(AppConfig c) {
+  std::vector<FieldRow> rows;
+  ListFields list(&rows);
+  Fields(list, c);
+  return rows;
+}
+
+// A field listed by the table but not read would keep its default: move every ranged number,
+// write, read back, and expect every one of them changed (env and learning sections).
+TEST(EnvConfigFields, EveryListedNumberIsReadFromYaml) {
+  AppConfig config = LoadAppConfig(DefaultEnvConfigPath(), {});
+  const std::vector<FieldRow> rows = AppRows(config);
+  YAML::Node node(YAML::NodeType::Map);
+  WriteFields writer(node);
+  Fields(writer, config);
+  node["rewards"] = WriteEnvConfig(config.env)["rewards"];
+  EXPECT_GT(MoveRangedNumbers(rows, node), 70);
+  const std::vector<FieldRow> read =
+      AppRows(LoadAppConfig(WriteFile("changed.yaml", YamlText(node)), {}));
+  ASSERT_EQ(read.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    double lo = 0, hi = 0;
+    if (RangeOf(rows[i], &lo, &hi)) {
+      EXPECT_NE(read[i].value, rows[i].value) << rows[i].key << " was not read";
+    }
+  }
+}
+
+TEST(EnvConfigFields, ListedConstraintsAreEnforcedNamingTheKey) {
+  for (const FieldRow& row : AppRows(LoadAppConfig(DefaultEnvConfigPath(), {}))) {
+    double lo = 0, hi = 0;
+    if (!RangeOf(row, &lo, &hi) || hi > 1e8) continue;
+    const std::string set = row.key + "=" + std::to_string(hi * 2 + 1);
+    try {
+      LoadAppConfig(DefaultEnvConfigPath(), {set});
+      ADD_FAILURE() << "--set " << set << " was accepted";
+    } catch (const ConfigFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(row.key), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hmloco::app
