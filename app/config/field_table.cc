@@ -16,6 +16,8 @@ std::string ConstraintText(const Range& r) {
   return "[" + ShortestText(r.min) + ", " + ShortestText(r.max) + "]";
 }
 
+std::string ConstraintText(const Length& l) { return std::to_string(l.n) + " numbers"; }
+
 std::string ConstraintText(const OneOf& c) {
   std::string s;
   for (const std::string& choice : c.choices) s += (s.empty() ? "" : " | ") + choice;

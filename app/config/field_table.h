@@ -11,7 +11,7 @@
 //   }
 //
 // Field types: bool, int, unsigned, double, std::string, std::vector<std::string>,
-// std::vector<int>. Checks (cross-field rules) run only when reading, after the fields before them.
+// std::vector<int>, std::vector<double> (with Length). Checks (cross-field rules) run only when reading, after the fields before them.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -37,6 +37,9 @@ struct Range {                         // a closed interval (ints: the same boun
 struct OneOf {                         // a string among these
   std::vector<std::string> choices;
 };
+struct Length {                        // a list of exactly n numbers (std::vector<double>)
+  size_t n = 0;
+};
 // A list of structs whose entries must differ in one string member (e.g. joint names).
 template <typename E>
 struct UniqueBy {
@@ -47,6 +50,7 @@ struct UniqueBy {
 std::string ConstraintText(const Any&);
 std::string ConstraintText(const Range& r);
 std::string ConstraintText(const OneOf& c);
+std::string ConstraintText(const Length& l);
 
 // The shortest text that reads back as exactly v (0.005, not 0.0050000000000000001).
 std::string ShortestText(double v);
@@ -56,6 +60,10 @@ template <typename T>
 std::string ValueText(const T& v) {
   if constexpr (std::is_same_v<T, double>) {
     return ShortestText(v);
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : ", ") + ShortestText(x);
+    return "[" + s + "]";
   } else {
     YAML::Emitter e;
     e << YAML::Flow << YAML::Node(v);
@@ -77,6 +85,9 @@ class ReadFields {
       r_.Get(key, value, constraint.min, constraint.max);
     } else if constexpr (std::is_same_v<C, Range> && std::is_same_v<T, int>) {
       r_.Get(key, value, ClampToInt(constraint.min), ClampToInt(constraint.max));
+    } else if constexpr (std::is_same_v<C, Length>) {
+      static_assert(std::is_same_v<T, std::vector<double>>, "Length constrains number lists");
+      ReadNumbers(key, constraint.n, value);
     } else {
       static_assert(std::is_same_v<C, Any>, "Range constrains int and double fields");
       r_.Get(key, value);
@@ -116,6 +127,19 @@ class ReadFields {
   void Retired(const std::string& key, const std::string& why) { r_.Retired(key, why); }
 
  private:
+  void ReadNumbers(const std::string& key, size_t n, std::vector<double>* out) {
+    if (!r_.Has(key)) return;
+    const YAML::Node node = r_.Raw(key);
+    const std::string expected = "expected a list of " + std::to_string(n) + " numbers";
+    if (!node.IsSequence() || node.size() != n) r_.Fail(key, expected);
+    std::vector<double> values(n);
+    try {
+      for (size_t i = 0; i < n; ++i) values[i] = node[i].as<double>();
+    } catch (const YAML::Exception&) {
+      r_.Fail(key, expected);
+    }
+    *out = values;
+  }
   static int ClampToInt(double x) {
     if (x <= std::numeric_limits<int>::min()) return std::numeric_limits<int>::min();
     if (x >= std::numeric_limits<int>::max()) return std::numeric_limits<int>::max();
@@ -133,6 +157,11 @@ class WriteFields {
   void Field(const std::string& key, T* value, const C&, const char*) {
     if constexpr (std::is_same_v<T, double>) {
       node_[key] = ShortestText(*value);  // a plain scalar that reads back as the same double
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      YAML::Node list(YAML::NodeType::Sequence);
+      for (double x : *value) list.push_back(ShortestText(x));
+      list.SetStyle(YAML::EmitterStyle::Flow);
+      node_[key] = list;
     } else {
       node_[key] = *value;
     }
@@ -167,6 +196,7 @@ class WriteFields {
 // One row per field: `hmloco env-info --fields`, and the tests that compare configs field by field.
 struct FieldRow {
   std::string key;         // dotted path, e.g. "terrain.step_max"
+  std::string type;        // bool | int | unsigned | number | string | strings | ints | numbers | list
   std::string value;       // ValueText; a list of structs: "N entries"
   std::string constraint;  // ConstraintText
   std::string meaning;
@@ -174,12 +204,26 @@ struct FieldRow {
 
 class ListFields {
  public:
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, bool>) return "bool";
+    if constexpr (std::is_same_v<T, int>) return "int";
+    if constexpr (std::is_same_v<T, unsigned>) return "unsigned";
+    if constexpr (std::is_same_v<T, double>) return "number";
+    if constexpr (std::is_same_v<T, std::string>) return "string";
+    if constexpr (std::is_same_v<T, std::vector<std::string>>) return "strings";
+    if constexpr (std::is_same_v<T, std::vector<int>>) return "ints";
+    if constexpr (std::is_same_v<T, std::vector<double>>) return "numbers";
+    return "?";
+  }
+
   explicit ListFields(std::vector<FieldRow>* rows, std::string prefix = "")
       : rows_(rows), prefix_(std::move(prefix)) {}
 
   template <typename T, typename C>
   void Field(const std::string& key, T* value, const C& constraint, const char* meaning) {
-    rows_->push_back({prefix_ + key, ValueText(*value), ConstraintText(constraint), meaning});
+    rows_->push_back(
+        {prefix_ + key, TypeName<T>(), ValueText(*value), ConstraintText(constraint), meaning});
   }
   template <typename F>
   void Section(const std::string& key, F fields) {
@@ -189,7 +233,8 @@ class ListFields {
   template <typename E, typename F>
   void List(const std::string& key, std::vector<E>* items, F, const char* meaning,
             UniqueBy<E> = {}) {
-    rows_->push_back({prefix_ + key, std::to_string(items->size()) + " entries", "list", meaning});
+    rows_->push_back(
+        {prefix_ + key, "list", std::to_string(items->size()) + " entries", "", meaning});
   }
   template <typename F>
   void Check(const std::string&, F) {}

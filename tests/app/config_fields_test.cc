@@ -14,6 +14,7 @@
 
 #include "app/config/app_config.h"
 #include "app/config/app_config_fields.h"
+#include "app/config/eds_train_config_loader.h"
 #include "app/config/env_config_loader.h"
 #include "tests/test_support.h"
 
@@ -52,7 +53,7 @@ TEST(EnvConfigFields, DefaultYamlEqualsTheStructDefaultsFieldByField) {
   int compared = 0;
   for (size_t i = 0; i < yaml.size(); ++i) {
     ASSERT_EQ(yaml[i].key, structs[i].key);
-    if (yaml[i].constraint == "list") continue;  // joints, terms: data with no struct default
+    if (yaml[i].type == "list") continue;  // joints, terms: data with no struct default
     EXPECT_EQ(yaml[i].value, structs[i].value)
         << yaml[i].key << ": configs/env/default.yaml has " << yaml[i].value
         << ", envs/env_config.h " << structs[i].value;
@@ -101,9 +102,8 @@ int MoveRangedNumbers(const std::vector<FieldRow>& rows, YAML::Node node) {
     if (!RangeOf(row, &lo, &hi)) continue;
     const std::string leaf = row.key.substr(row.key.rfind('.') + 1);
     YAML::Node parent = At(node, row.key);
-    const bool is_int = row.value.find_first_of(".e") == std::string::npos;
     const double v = std::stod(row.value);
-    if (is_int) {
+    if (row.type == "int") {
       parent[leaf] = static_cast<int>(v < hi ? v + 1 : v - 1);
     } else {
       const double step = std::min(1e-3 * (hi - lo), 0.01 * std::max(std::abs(v), 0.01));
@@ -133,6 +133,29 @@ TEST(EnvConfigFields, EveryListedNumberIsReadFromYaml) {
   EXPECT_GT(MoveRangedNumbers(rows, node), 70);
   const std::vector<FieldRow> read =
       AppRows(LoadAppConfig(WriteFile("changed.yaml", YamlText(node)), {}));
+  ASSERT_EQ(read.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    double lo = 0, hi = 0;
+    if (RangeOf(rows[i], &lo, &hi)) {
+      EXPECT_NE(read[i].value, rows[i].value) << rows[i].key << " was not read";
+    }
+  }
+}
+
+// The same for the EDS training settings (their own document, configs/perception/eds_train.yaml).
+TEST(EnvConfigFields, EveryListedEdsTrainingNumberIsReadFromYaml) {
+  EdsTrainSettings settings = LoadEdsTrainSettings(DefaultEdsTrainConfigPath(), {});
+  std::vector<FieldRow> rows;
+  ListFields list(&rows);
+  Fields(list, settings);
+  YAML::Node node(YAML::NodeType::Map);
+  WriteFields writer(node);
+  Fields(writer, settings);
+  EXPECT_GT(MoveRangedNumbers(rows, node), 25);
+  EdsTrainSettings again = LoadEdsTrainSettings(WriteFile("eds_train.yaml", YamlText(node)), {});
+  std::vector<FieldRow> read;
+  ListFields list_again(&read);
+  Fields(list_again, again);
   ASSERT_EQ(read.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     double lo = 0, hi = 0;
