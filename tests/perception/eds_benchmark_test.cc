@@ -7,37 +7,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tests/perception/tiny_eds_config.h"
+
 namespace hmloco::eds {
 namespace {
 
-EdsConfig TinyConfig() {
-  EdsConfig c;
-  c.depth = {.name = "depth",
-             .raw_channels = 1,
-             .raw_height = 12,
-             .raw_width = 16,
-             .downsample = 2,
-             .input_offset = 1.5,
-             .input_scale = 1.5,
-             .conv_channels = {2, 3, 4, 4},
-             .latent_dim = 6};
-  c.lidar = {.name = "lidar",
-             .raw_channels = 2,
-             .raw_height = 8,
-             .raw_width = 20,
-             .circular_width = true,
-             .input_offset = 1.6,
-             .input_scale = 1.4,
-             .conv_channels = {2, 3, 3, 4},
-             .latent_dim = 5};
-  c.grid.nx = 4;
-  c.grid.ny = 3;
-  c.reconstructor.fusion_dim = 8;
-  c.reconstructor.gru_hidden = 7;
-  c.reconstructor.gru_layers = 2;
-  c.reconstructor.head_hidden = 9;
-  return c;
-}
+using testing::TinyConfig;
 
 EdsBenchmarkConfig TinyBenchmark() {
   EdsBenchmarkConfig b;

@@ -22,6 +22,7 @@
 #include "policy/nn/hdf5_io.h"
 #include "policy/nn/loss.h"
 #include "policy/nn/random.h"
+#include "tests/perception/tiny_eds_config.h"
 
 namespace hmloco::eds {
 namespace {
@@ -40,40 +41,11 @@ std::string TempFile(const std::string& name) {
       .string();
 }
 
-ModalityConfig TinyDepth() {
-  return {.name = "depth",
-          .raw_channels = 1,
-          .raw_height = 12,
-          .raw_width = 16,
-          .downsample = 2,
-          .input_offset = 1.5,
-          .input_scale = 1.5,
-          .conv_channels = {2, 3, 4, 4},
-          .latent_dim = 6};
-}
-
-ModalityConfig TinyLidar() {
-  return {.name = "lidar",
-          .raw_channels = 2,
-          .raw_height = 8,
-          .raw_width = 20,
-          .circular_width = true,
-          .input_offset = 1.6,
-          .input_scale = 1.4,
-          .conv_channels = {2, 3, 3, 4},
-          .latent_dim = 5};
-}
+using testing::TinyDepth;
+using testing::TinyLidar;
 
 EdsConfig TinyConfig() {
-  EdsConfig c;
-  c.depth = TinyDepth();
-  c.lidar = TinyLidar();
-  c.grid.nx = 4;
-  c.grid.ny = 3;
-  c.reconstructor.fusion_dim = 8;
-  c.reconstructor.gru_hidden = 7;
-  c.reconstructor.gru_layers = 2;
-  c.reconstructor.head_hidden = 9;
+  EdsConfig c = testing::TinyConfig();
   c.height_offset = 0.05;
   c.height_scale = 0.2;
   c.state_mean.assign(15, 0.1);
