@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "perception/dataset/dataset_format.h"
+#include "perception/grid_shape_io.h"
 #include "policy/nn/hdf5_attributes.h"
 
 namespace hmloco {
@@ -39,8 +40,7 @@ void WriteDatasetMetadata(H5::H5Object& file, const DatasetMetadata& metadata) {
                        "the LiDAR's range noise and dropped returns are applied before the "
                        "projection, as part of the sensor");
   WriteStringAttribute(file, "state_fields", kDatasetStateFields);
-  WriteIntAttribute(file, "grid_nx", metadata.layout.grid.nx);
-  WriteIntAttribute(file, "grid_ny", metadata.layout.grid.ny);
+  WriteGridShape(file, metadata.layout.grid);
   WriteDoubleAttribute(file, "grid_resolution", metadata.grid_resolution);
   WriteDoubleAttribute(file, "grid_length", metadata.grid_length);
   WriteDoubleAttribute(file, "grid_width", metadata.grid_width);
@@ -53,8 +53,7 @@ DatasetMetadata ReadDatasetMetadata(const H5::H5Object& file, const std::string&
   DatasetMetadata m;
   m.sequence_length = static_cast<int>(ReadIntAttribute(file, "sequence_length", path));
   m.frame_rate = ReadDoubleAttribute(file, "frame_rate", path);
-  m.layout.grid.nx = static_cast<int>(ReadIntAttribute(file, "grid_nx", path));
-  m.layout.grid.ny = static_cast<int>(ReadIntAttribute(file, "grid_ny", path));
+  m.layout.grid = ReadGridShape(file, path);
   m.grid_resolution = ReadDoubleAttribute(file, "grid_resolution", path);
   m.grid_length = ReadDoubleAttribute(file, "grid_length", path);
   m.grid_width = ReadDoubleAttribute(file, "grid_width", path);

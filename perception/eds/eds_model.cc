@@ -7,6 +7,7 @@
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/eds_io.h"
 #include "perception/eds/image_preprocess.h"
+#include "perception/grid_shape_io.h"
 #include "policy/nn/hdf5_error.h"
 #include "policy/nn/hdf5_file_image.h"
 #include "policy/nn/hdf5_io.h"
@@ -232,8 +233,7 @@ void EdsModel::Save(const std::string& file) {
     nn::WriteIntAttribute(h5, "use_depth", config_.use_depth ? 1 : 0);
     nn::WriteIntAttribute(h5, "use_lidar", config_.use_lidar ? 1 : 0);
     nn::WriteIntAttribute(h5, "state_dim", config_.state_dim);
-    nn::WriteIntAttribute(h5, "grid_nx", config_.grid.nx);
-    nn::WriteIntAttribute(h5, "grid_ny", config_.grid.ny);
+    WriteGridShape(h5, config_.grid);
     nn::WriteDoubleAttribute(h5, "height_offset", config_.height_offset);
     nn::WriteDoubleAttribute(h5, "height_scale", config_.height_scale);
     nn::WriteIntAttribute(h5, "fusion_dim", config_.reconstructor.fusion_dim);
@@ -273,8 +273,7 @@ std::unique_ptr<EdsModel> EdsModel::Load(const std::string& file) {
     c.use_depth = nn::ReadIntAttribute(h5, "use_depth", file) != 0;
     c.use_lidar = nn::ReadIntAttribute(h5, "use_lidar", file) != 0;
     c.state_dim = static_cast<int>(nn::ReadIntAttribute(h5, "state_dim", file));
-    c.grid.nx = static_cast<int>(nn::ReadIntAttribute(h5, "grid_nx", file));
-    c.grid.ny = static_cast<int>(nn::ReadIntAttribute(h5, "grid_ny", file));
+    c.grid = ReadGridShape(h5, file);
     c.height_offset = nn::ReadDoubleAttribute(h5, "height_offset", file);
     c.height_scale = nn::ReadDoubleAttribute(h5, "height_scale", file);
     c.reconstructor.fusion_dim = static_cast<int>(nn::ReadIntAttribute(h5, "fusion_dim", file));
