@@ -11,17 +11,17 @@
 //   }
 //
 // Field types: bool, int, unsigned, double, std::string, std::vector<std::string>,
-// std::vector<int>, std::vector<double> (with Length). Checks (cross-field rules) run only when reading, after the fields before them.
+// std::vector<int>, std::vector<double> (with Length). Checks (cross-field rules) run only when
+// reading, after the fields before them. Lists of structs: v.List(key, &vector, element_fields).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "app/config/config_reader.h"
