@@ -1,5 +1,5 @@
-# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage2.yaml
-# resolved, warm-started from terrain_walk_stage1.h5 (docs/benchmarks.md: 'Terrain walker, stage 2').
+# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage3.yaml
+# resolved, warm-started from terrain_walk_stage2.h5 (docs/benchmarks.md: "Stage 3").
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
@@ -7,7 +7,6 @@ robot:
   base_body: pelvis
   torso_body: torso_link
   foot_bodies: [left_ankle_roll_link, right_ankle_roll_link]
-  imu_site: imu
   joints:
     - {name: left_hip_pitch, default_pos: -0.1, kp: 100, kd: 2}
     - {name: left_hip_roll, default_pos: 0.0, kp: 100, kd: 2}
@@ -41,7 +40,6 @@ sim:
   dt: 0.005
   decimation: 4
   iterations: 10
-  ls_iterations: 10
   solver: newton
   cone: pyramidal
   analytic_sphere_hfield: true
@@ -55,7 +53,7 @@ terrain:
   seed: 1
   curriculum: true
   max_init_level: 2
-  type_shares: [1, 1, 1, 1, 2, 2, 2]
+  type_shares: [1, 1, 1, 1, 4, 2, 2]
 heightmap:
   enabled: true
   source: ground_truth
@@ -173,7 +171,7 @@ ppo:
   lam: 0.95
   max_iterations: 6000
 runner:
-  name: terrain_stage2
+  name: terrain_stage3
   save_interval: 100
-  seed: 2
-  max_wall_clock_s: 6300
+  seed: 3
+  max_wall_clock_s: 5400

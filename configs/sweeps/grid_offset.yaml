@@ -4,7 +4,7 @@
 # mix, evaluated on 7 fixed terrains. Not run here yet (5 x 2 runs, ~2 h on 2 cores).
 #   hmloco sweep --config configs/sweeps/grid_offset.yaml --dry-run
 base: ../train/terrain_stage2.yaml
-init_from: ../../assets/policies/terrain_walk.h5
+init_from: ../../assets/policies/terrain_walk_stage2.h5
 init_zero: [heightmap, heightmap_gt]
 budget: {iterations: 400}
 seeds: [1, 2]

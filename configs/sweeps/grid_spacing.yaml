@@ -4,7 +4,7 @@
 #
 # A full training per variant (stage 1 + stage 2: 3.6 h here) times 8 runs does not fit this
 # machine, so the study is a short fine-tune at equal budget: every variant starts from the
-# terrain walker (terrain_walk.h5: its legs know stairs and boxes) with its heightmap columns
+# terrain walker (terrain_walk_stage2.h5, the walker the documented sweep used: its legs know stairs and boxes) with its heightmap columns
 # reset to zero (init_zero: the 7 cm variant does not inherit the trained 7 cm heightmap), and
 # has 400 iterations (7.5-15 min here) to learn to read its own grid, on the stage-2 terrain mix
 # with start levels up to 5 (15 cm stairs). What it measures: how well each grid can be learned
@@ -12,7 +12,7 @@
 # blind variant (no heightmap in the actor) trains beside them as the control.
 #   hmloco sweep --config configs/sweeps/grid_spacing.yaml --dry-run
 base: ../train/terrain_stage2.yaml
-init_from: ../../assets/policies/terrain_walk.h5
+init_from: ../../assets/policies/terrain_walk_stage2.h5
 init_zero: [heightmap, heightmap_gt]
 budget: {iterations: 400}
 seeds: [1, 2]
