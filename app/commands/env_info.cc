@@ -1,4 +1,5 @@
-// hmloco env-info: the resolved environment (dimensions, slices, grid, rewards, terrain).
+// hmloco env-info: the resolved environment (dimensions, slices, grid, rewards, terrain), or
+// with --fields / --yaml the config field by field (app/config/field_table.h).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -100,7 +101,7 @@ void PrintText(const VecEnv& env) {
   std::cout << "\n";
 }
 
-// Every field of the config's tables (env and learning sections): key, resolved value, the
+// Every field of the config's tables (env, learning, sensors, dataset): key, resolved value, the
 // struct default where the value differs, the allowed values and the meaning.
 void PrintFields(AppConfig resolved) {
   AppConfig defaults{resolved.doc, {}, {}, {}, {}, {}, {}, {}};
