@@ -114,6 +114,15 @@ DepthNoiseModel::DepthNoiseModel(const DepthNoiseConfig& config, int rows, int c
                                  double max_range)
     : config_((ValidateDepthNoiseConfig(config), config)), max_range_(max_range) {
   edges_.resize(rows, cols);
+  image_.resize(rows, cols);
+}
+
+void DepthNoiseModel::ApplyRowMajor(Rng& rng, float* pixels) {
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<RowMajor> view(pixels, image_.rows(), image_.cols());
+  image_ = view;
+  Apply(rng, &image_);
+  view = image_;
 }
 
 void DepthNoiseModel::Apply(Rng& rng, Eigen::MatrixXf* depth) {

@@ -39,11 +39,15 @@ class DepthNoiseModel {
   DepthNoiseModel(const DepthNoiseConfig& config, int rows, int cols, double max_range);
   const DepthNoiseConfig& config() const { return config_; }
   void Apply(Rng& rng, Eigen::MatrixXf* depth);
+  // The same on an image stored row-major (the dataset's and the EDS's layout: index
+  // row * cols + col), in place; the same draws as Apply on that image.
+  void ApplyRowMajor(Rng& rng, float* pixels);
 
  private:
   DepthNoiseConfig config_;
   double max_range_;
-  ByteImage edges_;  // (rows x cols)
+  ByteImage edges_;       // (rows x cols)
+  Eigen::MatrixXf image_;  // (rows x cols) ApplyRowMajor's copy
 };
 
 // LiDAR range noise N(0, range_std) along each point's ray, then dropped returns (probability

@@ -25,6 +25,7 @@
 #include "app/interrupt.h"
 #include "app/job.h"
 #include "app/config/eds_train_config_loader.h"
+#include "app/config/perception_config_loader.h"
 #include "app/run_directory.h"
 #include "perception/dataset/dataset_reader.h"
 #include "perception/eds/eds_model.h"
@@ -77,7 +78,7 @@ void RunTrainEds(const TrainEdsOptions& o) {
   if (!std::filesystem::exists(o.dataset)) {
     throw std::runtime_error(o.dataset + ": no such dataset file (record one with hmloco dataset)");
   }
-  const eds::EdsTrainInputs inputs = ParseInputs(o);
+  eds::EdsTrainInputs inputs = ParseInputs(o);
   Communicator& comm = Job();
   rl::RequireSameOnEveryRank(
       comm, rl::Fingerprint(settings.doc.Dump() + "\n" + o.dataset + "\n" + o.modalities + "\n" +
@@ -85,6 +86,18 @@ void RunTrainEds(const TrainEdsOptions& o) {
       "configuration (resolved settings, --dataset, --modalities, --depth-ae, --lidar-ae, --out)");
   DatasetReader reader(o.dataset);
   if (!reader.InterruptionNote().empty()) spdlog::warn("{}", reader.InterruptionNote());
+  if (settings.eds.depth_noise_copies > 0) {
+    // The noise of the camera that recorded the frames, as the dataset describes it.
+    const SensorsConfig sensors = ReadDatasetSensors(reader.info().sensors_config, o.dataset);
+    inputs.depth_noise = sensors.depth_noise;
+    inputs.depth_max_range = sensors.depth.max_range;
+    spdlog::info("depth: {} noisy copies per train frame (stereo {}, baseline {} m, subpixel {}, "
+                 "Gaussian {} m, edge dropout {}, occlusion <= {})",
+                 settings.eds.depth_noise_copies, sensors.depth_noise.stereo,
+                 sensors.depth_noise.stereo_baseline, sensors.depth_noise.stereo_subpixel,
+                 sensors.depth_noise.gaussian_std, sensors.depth_noise.edge_dropout_prob,
+                 sensors.depth_noise.occlusion_max_share);
+  }
   std::string name = "eds";
   if (inputs.use_depth) name += "-depth";
   if (inputs.use_lidar) name += "-lidar";

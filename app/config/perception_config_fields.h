@@ -82,6 +82,7 @@ void Fields(V& v, DepthNoiseConfig& c) {
   v.Field("occlusion_max_blobs", &c.occlusion_max_blobs, Range{0, 10000}, "ellipses of the mask");
   v.Field("edge_threshold", &c.edge_threshold, Range{0.0, 100.0}, "depth jump that makes an edge pixel (m)");
   v.Field("edge_dropout_prob", &c.edge_dropout_prob, Range{0.0, 1.0}, "probability an edge pixel reads 0");
+  v.Field("closed_loop", &c.closed_loop, Any{}, "the eds heightmap source feeds noisy depth to the EDS (datasets stay clean)");
 }
 
 template <typename V>
@@ -190,6 +191,7 @@ void Fields(V& v, eds::EdsTrainConfig& c) {
   v.Field("samples_per_epoch", &c.samples_per_epoch, Range{0, 2147483647}, "frames per epoch (0 = the train split's)");
   v.Field("finetune_encoders", &c.finetune_encoders, Any{}, "train the pretrained encoders too");
   v.Field("encode_chunk", &c.encode_chunk, Range{1, 1000000}, "frames per Encode call when caching latents");
+  v.Field("depth_noise_copies", &c.depth_noise_copies, Range{0, 64}, "noisy encodings of each train frame's depth (the dataset camera's stereo noise; 0 = clean)");
   v.Section("loss", [&c](auto& l) {
     l.Field("edge_weight", &c.loss.edge_weight, Range{0.0, 1e6}, "weight of the edge-aware L1 term");
   });

@@ -24,4 +24,12 @@ void ReadDatasetConfig(ConfigReader r, DatasetConfig* config) {
   Validated(r, [&] { ValidateDatasetConfig(*config); });
 }
 
+SensorsConfig ReadDatasetSensors(const std::string& sensors_json, const std::string& dataset_file) {
+  const YamlDocument doc =
+      YamlDocument::FromString(sensors_json, dataset_file + " (attribute sensors_config)");
+  SensorsConfig sensors;
+  ReadSensorsConfig(ConfigReader(doc, doc.root(), "sensors"), &sensors);
+  return sensors;
+}
+
 }  // namespace hmloco::app

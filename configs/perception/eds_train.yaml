@@ -60,6 +60,9 @@ eds:
   samples_per_epoch: 0   # frames per epoch (windows = samples / seq_len); 0 = the train split's
   finetune_encoders: false # false: pretrained encoders frozen, latents cached once
   encode_chunk: 256      # frames per Encode call while caching latents
+  depth_noise_copies: 0  # > 0: each train frame's depth encoded that many times with the recording
+                         # camera's stereo noise (the dataset's sensors.depth_noise), one copy per
+                         # window; validation on one noisy copy. 0 = the clean depth as recorded
   loss:
     # 0 = the paper's pixel-wise MSE (m^2). > 0 adds edge_weight * mean |d(pred) - d(target)|
     # over the grid's x and y neighbour differences (m; perception/eds/training/edge_loss.h),

@@ -92,6 +92,10 @@ struct DepthNoiseConfig {
   int occlusion_max_blobs = 4;        // random ellipses making up the mask
   double edge_threshold = 0.05;       // m: depth jump to a 4-neighbour that makes an edge pixel
   double edge_dropout_prob = 0.2;     // probability an edge pixel reads 0
+  // The eds heightmap source corrupts the depth frames it feeds the EDS with this noise (the
+  // closed loop on a stereo camera). Datasets always store clean depth; train-eds adds the same
+  // noise to its training frames with eds.depth_noise_copies.
+  bool closed_loop = false;
 };
 
 // LiDAR point noise (perception/sensor_noise.h): range noise along each point's ray, then

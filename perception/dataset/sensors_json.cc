@@ -47,7 +47,7 @@ std::string SensorsConfigToJson(const SensorsConfig& s) {
         {"native_width", dn.native_width}, {"native_hfov_deg", dn.native_hfov_deg},
         {"occlusion_max_share", dn.occlusion_max_share},
         {"occlusion_max_blobs", dn.occlusion_max_blobs}, {"edge_threshold", dn.edge_threshold},
-        {"edge_dropout_prob", dn.edge_dropout_prob}}},
+        {"edge_dropout_prob", dn.edge_dropout_prob}, {"closed_loop", dn.closed_loop}}},
       {"lidar_noise",
        {{"range_std", ln.range_std}, {"dropout_prob", ln.dropout_prob},
         {"blind_zone", ln.blind_zone}}},

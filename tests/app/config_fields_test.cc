@@ -16,6 +16,8 @@
 #include "app/config/app_config_fields.h"
 #include "app/config/eds_train_config_loader.h"
 #include "app/config/env_config_loader.h"
+#include "app/config/perception_config_loader.h"
+#include "perception/dataset/sensors_json.h"
 #include "tests/test_support.h"
 
 namespace hmloco::app {
@@ -176,6 +178,43 @@ TEST(EnvConfigFields, ListedConstraintsAreEnforcedNamingTheKey) {
     } catch (const ConfigFileError& e) {
       EXPECT_NE(std::string(e.what()).find(row.key), std::string::npos) << e.what();
     }
+  }
+}
+
+std::vector<FieldRow> SensorRows(SensorsConfig c) {
+  std::vector<FieldRow> rows;
+  ListFields list(&rows);
+  Fields(list, c);
+  return rows;
+}
+
+// A dataset's sensors_config (the JSON its recorder wrote) reads back through the sensors' field
+// table to the config that recorded it, and a bad value names the dataset and the key.
+TEST(EnvConfigFields, DatasetSensorsJsonReadsBackToTheRecordingConfig) {
+  SensorsConfig sensors;
+  sensors.depth.max_range = 4.5;
+  sensors.depth.mount.name = "head_camera";
+  sensors.lidar.points_per_frame = 1234;
+  sensors.range_image.width = 100;
+  sensors.depth_noise.stereo = false;
+  sensors.depth_noise.closed_loop = true;
+  sensors.lidar_noise.range_std = 0.03;
+  const std::vector<FieldRow> written = SensorRows(sensors);
+  const std::vector<FieldRow> read =
+      SensorRows(ReadDatasetSensors(SensorsConfigToJson(sensors), "d.h5"));
+  ASSERT_EQ(read.size(), written.size());
+  for (size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].key, written[i].key);
+    EXPECT_EQ(read[i].value, written[i].value) << written[i].key;
+  }
+  sensors.depth.width = -3;
+  try {
+    ReadDatasetSensors(SensorsConfigToJson(sensors), "d.h5");
+    FAIL() << "expected an error";
+  } catch (const ConfigFileError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("d.h5"), std::string::npos) << what;
+    EXPECT_NE(what.find("sensors.depth.width"), std::string::npos) << what;
   }
 }
 

@@ -409,5 +409,52 @@ TEST_F(TinyTraining, MismatchedAutoencoderAndShortSplitsAreRefusedByName) {
   }
 }
 
+// Stage 2 on noisy depth copies: the validation split is encoded through the camera's noise (so
+// the same initial model scores differently than on clean depth), a seed repeats the whole run,
+// and the settings it cannot work with are refused by name.
+TEST_F(TinyTraining, NoisyDepthCopiesChangeTheValidationInputsAndRepeatWithTheSeed) {
+  const std::string depth_ae = Autoencoder("depth"), lidar_ae = Autoencoder("lidar");
+  DatasetReader reader(*dataset_);
+  EdsTrainInputs inputs{true, true, depth_ae, lidar_ae};
+  inputs.depth_noise.gaussian_std = 0.05;
+  inputs.depth_max_range = 3.0;
+  EdsTrainConfig noisy = TinyEdsConfig(2);
+  noisy.depth_noise_copies = 2;
+  EdsTrainer clean_trainer(reader, inputs, TinyEdsConfig(2), TinyAutoencoderConfig(1));
+  EdsTrainer a(reader, inputs, noisy, TinyAutoencoderConfig(1));
+  EdsTrainer b(reader, inputs, noisy, TinyAutoencoderConfig(1));
+  // The same seed gives the same initial weights; only the validation inputs differ.
+  const double clean_loss = clean_trainer.Evaluate(clean_trainer.model()).loss;
+  const double noisy_loss = a.Evaluate(a.model()).loss;
+  EXPECT_NE(clean_loss, noisy_loss);
+  EXPECT_EQ(noisy_loss, b.Evaluate(b.model()).loss);
+  const EdsTrainResult ra = a.Train((*dir_ / "eds_noisy_a.h5").string(), {});
+  const EdsTrainResult rb = b.Train((*dir_ / "eds_noisy_b.h5").string(), {});
+  ASSERT_EQ(ra.epochs.size(), 2u);
+  for (size_t i = 0; i < ra.epochs.size(); ++i) {
+    EXPECT_EQ(ra.epochs[i].train_loss, rb.epochs[i].train_loss) << "epoch " << i + 1;
+    EXPECT_EQ(ra.epochs[i].val_loss, rb.epochs[i].val_loss) << "epoch " << i + 1;
+  }
+
+  auto refused = [&](EdsTrainInputs in, EdsTrainConfig config, const std::string& why) {
+    try {
+      EdsTrainer t(reader, in, config, TinyAutoencoderConfig(1));
+      ADD_FAILURE() << "expected an error: " << why;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path(), "eds.depth_noise_copies") << why << ": " << e.what();
+    }
+  };
+  EdsTrainConfig finetune = noisy;
+  finetune.finetune_encoders = true;
+  refused(inputs, finetune, "trained encoders");
+  refused({false, true, "", lidar_ae}, noisy, "no depth modality");
+  EdsTrainInputs no_range = inputs;
+  no_range.depth_max_range = 0.0;
+  refused(no_range, noisy, "no max range");
+  EdsTrainInputs no_depth_ae = inputs;
+  no_depth_ae.depth_autoencoder.clear();
+  refused(no_depth_ae, noisy, "a depth encoder from scratch");
+}
+
 }  // namespace
 }  // namespace hmloco::eds

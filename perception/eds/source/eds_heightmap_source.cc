@@ -114,7 +114,7 @@ EdsHeightmapSource::EdsHeightmapSource(const HeightmapContext& context,
   frames_ = std::make_unique<SensorFrameBatch>(
       context_.model, settings_.sensors, *context_.terrain, *context_.config, context_.num_envs,
       MixSeed(context_.seed, kEdsSensorStream), inference_->config().lidar.raw_channels == 2,
-      settings_.depth_noise);
+      settings_.sensors.depth_noise.closed_loop);
 }
 
 void EdsHeightmapSource::Allocate(const HeightmapContext& context) {

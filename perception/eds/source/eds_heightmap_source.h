@@ -44,11 +44,10 @@ inline constexpr const char* kRandomEdsModel = "random";
 
 // What the eds source needs beyond the env's HeightmapContext (sections outside `env:`).
 struct EdsSourceSettings {
+  // sensors.depth_noise.closed_loop: the depth frames carry the camera's noise (else the clean
+  // depth that datasets store).
   SensorsConfig sensors;
   double frame_rate = 10.0;  // Hz: dataset.frame_rate, a whole number of control steps
-  // Corrupt depth with sensors.depth_noise (SensorFrameBatch); false = the clean depth of the
-  // dataset, on which stage 2 trains.
-  bool depth_noise = false;
 };
 
 class EdsHeightmapSource : public HeightmapSource {

@@ -30,7 +30,6 @@ SensorFrameBatch::SensorFrameBatch(const mjModel* m, const SensorsConfig& sensor
     depth_noise_.emplace_back(sensors.depth_noise, l.depth_rows, l.depth_cols,
                               sensors.depth.max_range);
     depth_rng_.emplace_back(MixSeed(seed + e, kDepthNoiseStream));
-    depth_image_.emplace_back(Eigen::MatrixXf::Zero(l.depth_rows, l.depth_cols));
   }
   depth_.setZero(l.depth_size(), num_envs);
   lidar_.setZero((lidar_mask ? 2 : 1) * l.range_size(), num_envs);
@@ -47,18 +46,8 @@ void SensorFrameBatch::Capture(int env, const mjData* d, const BaseKinematics& b
   // Depth: the buffer's row-major clean image (-> the camera's noise) -> column env (row-major).
   const float* clean = buffer.depth.data() + static_cast<size_t>(slot) * l.depth_size();
   float* depth = depth_.col(env).data();
-  if (!depth_noise_on_) {
-    std::copy(clean, clean + l.depth_size(), depth);
-  } else {
-    Eigen::MatrixXf& image = depth_image_[env];
-    for (int r = 0; r < l.depth_rows; ++r) {
-      for (int c = 0; c < l.depth_cols; ++c) image(r, c) = clean[r * l.depth_cols + c];
-    }
-    depth_noise_[env].Apply(depth_rng_[env], &image);
-    for (int r = 0; r < l.depth_rows; ++r) {
-      for (int c = 0; c < l.depth_cols; ++c) depth[r * l.depth_cols + c] = image(r, c);
-    }
-  }
+  std::copy(clean, clean + l.depth_size(), depth);
+  if (depth_noise_on_) depth_noise_[env].ApplyRowMajor(depth_rng_[env], depth);
 
   const size_t range_offset = static_cast<size_t>(slot) * l.range_size();
   float* lidar = lidar_.col(env).data();

@@ -3,9 +3,9 @@
 // depth image, the LiDAR scan through its noise model into the filtered range image and mask,
 // and the 15-d state relative to the episode's first frame (state_features.h). Depth is CLEAN by
 // default, as the dataset stores it and stage 2 of the EDS trains on it (its encoders saw
-// corrupted images in stage 1 only); with depth_noise the camera's sensors.depth_noise
-// (DepthNoiseModel: stereo, Gaussian, edge dropout, occlusions) is applied to every image, as a
-// D435 would deliver it (a robustness check, not the training distribution).
+// corrupted images in stage 1 only, and in stage 2 with eds.depth_noise_copies); with depth_noise
+// the camera's sensors.depth_noise (DepthNoiseModel: stereo, Gaussian, edge dropout, occlusions)
+// is applied to every image, as a D435 would deliver it.
 //
 // Each env has a two-frame EpisodeBuffer: the first frame after StartEpisode goes to slot 0,
 // where Capture takes the episode's start pose from it (exactly as the dataset's first frame of an
@@ -66,7 +66,6 @@ class SensorFrameBatch {
   std::vector<EpisodeBuffer> buffers_;                   // (num_envs) 2 frames each
   std::vector<DepthNoiseModel> depth_noise_;             // (num_envs)
   std::vector<Rng> depth_rng_;                           // (num_envs)
-  std::vector<Eigen::MatrixXf> depth_image_;             // (num_envs) (depth_rows x depth_cols)
   nn::Matrix depth_, lidar_, state_;
 };
 

@@ -5,12 +5,14 @@
 #include <limits>
 
 #include "envs/config_error.h"
+#include "envs/terrain/uniform_rng.h"
 #include "perception/dataset/state_features.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/image_preprocess.h"
 #include "perception/eds/training/autoencoder_trainer.h"
 #include "perception/eds/training/edge_loss.h"
 #include "perception/eds/training/train_clock.h"
+#include "perception/sensor_noise.h"
 #include "policy/nn/adam.h"
 #include "policy/nn/grad_clip.h"
 #include "policy/nn/lr_schedule.h"
@@ -39,7 +41,7 @@ ModalityConfig CheckedModality(const ConvAutoencoder& ae, const std::string& nam
 
 EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
                        const EdsTrainConfig& config, const AutoencoderTrainConfig& architecture)
-    : reader_(reader), config_(config) {
+    : reader_(reader), config_(config), inputs_(inputs) {
   config_.Validate("eds");
   if (!inputs.use_depth && !inputs.use_lidar) {
     throw ConfigError("eds.modalities", "at least one of depth and lidar must be used");
@@ -78,6 +80,19 @@ EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
   modality(cfg.use_depth, "depth", inputs.depth_autoencoder, &cfg.depth);
   modality(cfg.use_lidar, "lidar", inputs.lidar_autoencoder, &cfg.lidar);
   trainable_ = config_.finetune_encoders || !all_pretrained;
+  const int noisy_copies = config_.depth_noise_copies;
+  if (noisy_copies > 0) {
+    if (!cfg.use_depth || trainable_) {
+      throw ConfigError("eds.depth_noise_copies",
+                        !cfg.use_depth ? "needs the depth modality"
+                                       : "needs frozen, pretrained encoders (a --depth-ae and "
+                                         "finetune_encoders: false)");
+    }
+    if (!(inputs.depth_max_range > 0.0)) {
+      throw ConfigError("eds.depth_noise_copies", "needs the camera's depth max_range (> 0)");
+    }
+    ValidateDepthNoiseConfig(inputs.depth_noise);
+  }
 
   // Frozen encoders: the autoencoders' own encoders give the cached latents (the model loads
   // the same weights below, so its Encode would give the same values).
@@ -85,8 +100,10 @@ EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
   if (!trainable_) {
     for (auto& ae : loaded) encoders.push_back(&ae->encoder());
   }
-  ReadSplit(DatasetSplit::kTrain, encoders, &train_);
-  ReadSplit(DatasetSplit::kVal, encoders, &val_);
+  // Separate noise streams for the two splits (the validation copy is not a train copy).
+  const uint64_t noise_seed = MixSeed(config_.optim.seed, 0x6470746e6f697365ULL);  // "dptnoise"
+  ReadSplit(DatasetSplit::kTrain, encoders, noisy_copies, noise_seed, &train_);
+  ReadSplit(DatasetSplit::kVal, encoders, noisy_copies > 0 ? 1 : 0, ~noise_seed, &val_);
 
   // Normalization from the train split.
   cfg.state_dim = kDatasetStateDim;
@@ -116,7 +133,7 @@ EdsTrainer::EdsTrainer(DatasetReader& reader, const EdsTrainInputs& inputs,
 }
 
 void EdsTrainer::ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& encoders,
-                           SplitCache* out) {
+                           int noisy_copies, uint64_t noise_seed, SplitCache* out) {
   const std::vector<int>& episodes = reader_.Episodes(split);
   const DatasetLayout& layout = reader_.info().layout;
   out->offset.assign(reader_.info().num_episodes, -1);
@@ -131,10 +148,16 @@ void EdsTrainer::ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& 
   }
   int latent_total = 0;
   for (ConvEncoder* enc : encoders) latent_total += enc->latent_dim();
+  out->copies = std::max(1, noisy_copies);
   out->state.resize(kDatasetStateDim, out->frames);
   out->heightmap.resize(layout.grid_size(), out->frames);
-  out->latents.resize(latent_total, encoders.empty() ? 0 : out->frames);
-  nn::Matrix raw, net;
+  out->latents.resize(latent_total, encoders.empty() ? 0 : out->copies * out->frames);
+  std::unique_ptr<DepthNoiseModel> noise;
+  if (noisy_copies > 0) {
+    noise = std::make_unique<DepthNoiseModel>(inputs_.depth_noise, layout.depth_rows,
+                                              layout.depth_cols, inputs_.depth_max_range);
+  }
+  nn::Matrix raw, noisy, net;
   for (int e : episodes) {
     const int len = reader_.EpisodeLength(e);
     reader_.ReadSequence(e, 0, len, &read_);
@@ -144,10 +167,26 @@ void EdsTrainer::ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& 
     int row = 0;
     for (ConvEncoder* enc : encoders) {
       RawFrames(enc->config(), read_, &raw);
-      for (int c0 = 0; c0 < len; c0 += config_.encode_chunk) {
-        const int cols = std::min(config_.encode_chunk, len - c0);
-        PreprocessImages(enc->config(), raw.middleCols(c0, cols), &net);
-        out->latents.block(row, col + c0, enc->latent_dim(), cols) = enc->Forward(net);
+      const bool noisy_depth = noise && enc->config().name == "depth";
+      for (int k = 0; k < out->copies; ++k) {
+        const int64_t dst = static_cast<int64_t>(k) * out->frames + col;
+        if (k > 0 && !noisy_depth) {  // the same clean encoding in every copy
+          out->latents.block(row, dst, enc->latent_dim(), len) =
+              out->latents.block(row, col, enc->latent_dim(), len);
+          continue;
+        }
+        const nn::Matrix* frames = &raw;
+        if (noisy_depth) {
+          Rng rng(MixSeed(MixSeed(noise_seed, static_cast<uint64_t>(e)), k));
+          noisy = raw;  // (rows * cols x len), each column a row-major image
+          for (int t = 0; t < len; ++t) noise->ApplyRowMajor(rng, noisy.col(t).data());
+          frames = &noisy;
+        }
+        for (int c0 = 0; c0 < len; c0 += config_.encode_chunk) {
+          const int cols = std::min(config_.encode_chunk, len - c0);
+          PreprocessImages(enc->config(), frames->middleCols(c0, cols), &net);
+          out->latents.block(row, dst + c0, enc->latent_dim(), cols) = enc->Forward(net);
+        }
       }
       row += enc->latent_dim();
     }
@@ -155,7 +194,7 @@ void EdsTrainer::ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& 
 }
 
 void EdsTrainer::Gather(EdsModel& model, const SplitCache& cache,
-                        const std::vector<SequenceWindow>& windows) {
+                        const std::vector<SequenceWindow>& windows, Rng* copy_rng) {
   const int b_count = static_cast<int>(windows.size()), t_count = config_.seq_len;
   const Eigen::Index cols = static_cast<Eigen::Index>(b_count) * t_count;
   const EdsConfig& cfg = model.config();
@@ -167,12 +206,14 @@ void EdsTrainer::Gather(EdsModel& model, const SplitCache& cache,
   for (int b = 0; b < b_count; ++b) {
     const SequenceWindow& w = windows[b];
     const int64_t first = cache.offset.at(w.episode) + w.start_frame;
+    const int copy = copy_rng && cache.copies > 1 ? copy_rng->UniformInt(cache.copies) : 0;
+    const int64_t first_latent = static_cast<int64_t>(copy) * cache.frames + first;
     if (trainable_) reader_.ReadSequence(w.episode, w.start_frame, t_count, &read_);
     for (int t = 0; t < t_count; ++t) {
       const Eigen::Index c = static_cast<Eigen::Index>(t) * b_count + b;
       state_.col(c) = cache.state.col(first + t);
       target_.col(c) = cache.heightmap.col(first + t);
-      if (!trainable_) latents_.col(c) = cache.latents.col(first + t);
+      if (!trainable_) latents_.col(c) = cache.latents.col(first_latent + t);
     }
     if (!trainable_) continue;
     auto scatter = [&](const ModalityConfig& m, nn::Matrix* dst) {
@@ -240,6 +281,7 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
   // Rank 0 draws what one process would; the other ranks their own streams.
   const uint64_t sampler_seed = o.seed + 0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(comm.rank());
   SequenceSampler sampler(reader_, DatasetSplit::kTrain, config_.seq_len, sampler_seed);
+  Rng copy_rng(MixSeed(sampler_seed, 0x636f7079ULL));  // "copy": which noisy copy a window reads
   const int64_t samples = config_.samples_per_epoch > 0 ? config_.samples_per_epoch : train_.frames;
   const int64_t windows_per_epoch = std::max<int64_t>(1, samples / config_.seq_len);
 
@@ -264,7 +306,7 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
       if (bc == 0) break;
       batch.resize(bc);
       for (SequenceWindow& w : batch) w = sampler.Next();
-      Gather(model, train_, batch);
+      Gather(model, train_, batch, &copy_rng);
       h0_.setZero(model.state_dim(), bc);
       prev0_.setZero(cfg.num_points(), bc);
       const nn::Matrix& pred =

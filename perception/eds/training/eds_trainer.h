@@ -15,6 +15,9 @@
 // with the reconstructor (EncoderBackward), frames are read from the file per batch. A used
 // modality without an autoencoder file starts from random weights and is then trained: frozen
 // random encoders would be pointless (the constructor records a warning for the caller).
+// With eds.depth_noise_copies = K > 0 the train split's depth is encoded K times, each frame with
+// its own draw of the camera's stereo noise (seeded by optim.seed, episode and copy), and every
+// training window reads one copy drawn at random; the validation split is encoded once, noisy.
 //
 // Data-parallel (a Communicator of several ranks, as PPO's: policy/communicator.h): every rank
 // draws its own windows (the sampler seeded per rank), optim.batch_size is the job's batch split
@@ -28,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include "envs/random.h"
+#include "envs/sensors/sensor_config.h"
 #include "perception/dataset/dataset_reader.h"
 #include "policy/communicator.h"
 #include "perception/eds/eds_model.h"
@@ -41,6 +46,10 @@ inline constexpr double kMinStateStd = 1e-2;
 struct EdsTrainInputs {
   bool use_depth = true, use_lidar = true;
   std::string depth_autoencoder, lidar_autoencoder;  // empty: the encoder starts from scratch
+  // The recording camera's noise model and range, read with eds.depth_noise_copies > 0 (the
+  // caller takes them from the dataset's sensors_config).
+  DepthNoiseConfig depth_noise;
+  double depth_max_range = 0.0;  // m (sensors.depth.max_range)
 };
 
 struct EdsTrainResult {
@@ -91,15 +100,22 @@ class EdsTrainer {
     int64_t frames = 0;
     nn::Matrix state;      // (15 x frames) raw
     nn::Matrix heightmap;  // (num_points x frames) metres
-    nn::Matrix latents;    // (latent_total x frames) frozen encoders only
+    int copies = 1;        // latent copies (noisy depth encodings); copy k at columns k*frames
+    nn::Matrix latents;    // (latent_total x copies*frames) frozen encoders only
   };
-  void ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& encoders, SplitCache* out);
+  // noisy_copies > 0: the depth encoder's latents that many times, each with the camera noise
+  // drawn from streams of noise_seed.
+  void ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& encoders, int noisy_copies,
+                 uint64_t noise_seed, SplitCache* out);
   // Assembles windows (step-major: column t*B + b) into latents_/state_/target_; encodes raw
-  // frames with `model` when the encoders are not frozen.
-  void Gather(EdsModel& model, const SplitCache& cache, const std::vector<SequenceWindow>& windows);
+  // frames with `model` when the encoders are not frozen. Each window reads a latent copy drawn
+  // from copy_rng (null: copy 0).
+  void Gather(EdsModel& model, const SplitCache& cache, const std::vector<SequenceWindow>& windows,
+              Rng* copy_rng = nullptr);
 
   DatasetReader& reader_;
   EdsTrainConfig config_;
+  EdsTrainInputs inputs_;
   bool trainable_ = false;
   std::vector<std::string> warnings_;
   std::unique_ptr<EdsModel> model_;

@@ -86,6 +86,15 @@ void EdsTrainConfig::Validate(const std::string& path) const {
   if (encode_chunk < 1) {
     throw ConfigError(path + ".encode_chunk", "must be >= 1, got " + std::to_string(encode_chunk));
   }
+  if (depth_noise_copies < 0) {
+    throw ConfigError(path + ".depth_noise_copies",
+                      "must be >= 0, got " + std::to_string(depth_noise_copies));
+  }
+  if (depth_noise_copies > 0 && finetune_encoders) {
+    throw ConfigError(path + ".depth_noise_copies",
+                      "needs frozen encoders (finetune_encoders: false): the noisy copies are "
+                      "cached latents");
+  }
   if (!(loss.edge_weight >= 0.0)) {
     throw ConfigError(path + ".loss.edge_weight",
                       "must be >= 0, got " + std::to_string(loss.edge_weight));

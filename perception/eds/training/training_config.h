@@ -74,6 +74,11 @@ struct EdsTrainConfig {
   // trains on the cached latents; true: the encoders train too (EncoderBackward).
   bool finetune_encoders = false;
   int encode_chunk = 256;  // frames per Encode call when caching latents
+  // Stereo depth noise in stage 2 (frozen encoders only): every train frame's depth is encoded
+  // this many times, each time with a fresh draw of the recording camera's noise (the dataset's
+  // sensors.depth_noise, perception/sensor_noise.h), and each training window reads one copy
+  // drawn at random; validation reads one noisy copy. 0 = the clean depth the dataset stores.
+  int depth_noise_copies = 0;
   EdsLossConfig loss;
   ReconstructorConfig reconstructor;  // YAML eds.model.*, copied into the model's EdsConfig
   void Validate(const std::string& path) const;
