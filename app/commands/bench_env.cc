@@ -1,12 +1,16 @@
 // hmloco bench env: physics only vs the full env step, on the same model, terrain and threads.
 // Rounds alternate the two (each from a fresh Reset, so both see the same mix of standing and
-// falling robots) so that the shared host's changing core share hits both alike.
+// falling robots) so that the shared host's changing core share hits both alike. With
+// --baseline-source NAME a second env, the same config with heightmap.source NAME, runs full-step
+// rounds in the same alternation: e.g. the eds source's step against the ground truth's.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/cli_checks.h"
 #include "app/commands/command.h"
@@ -26,6 +30,7 @@ struct BenchEnvOptions {
   double seconds = 10.0;
   int round_steps = 50;
   bool analytic_ab = false;
+  std::string baseline_source;  // empty: none
   bool json = false;
 };
 
@@ -35,6 +40,13 @@ void RunBenchEnv(const BenchEnvOptions& o) {
   const RunDirectory run = RunDirectory::Create("bench-env", config.doc);
   auto env = MakeVecEnv(config);
   const int n = env->num_envs(), a = env->action_dim();
+  std::unique_ptr<VecEnv> baseline;
+  if (!o.baseline_source.empty()) {
+    AppConfig b = config;
+    b.env.heightmap.source = o.baseline_source;
+    baseline = MakeVecEnv(b);
+    baseline->Reset();
+  }
 
   // A pool of random actions drawn before timing (N(0, 0.5), as an untrained policy's).
   Rng rng(config.env.seed);
@@ -43,8 +55,9 @@ void RunBenchEnv(const BenchEnvOptions& o) {
     for (int k = 0; k < m.size(); ++k) m.data()[k] = static_cast<float>(rng.Normal(0.0, 0.5));
   }
 
-  double physics_s = 0, full_s = 0, other_s = 0;
-  long physics_steps = 0, full_steps = 0, other_steps = 0;
+  double physics_s = 0, full_s = 0, other_s = 0, baseline_s = 0;
+  long physics_steps = 0, full_steps = 0, other_steps = 0, baseline_steps = 0;
+  if (baseline) baseline->Step(pool[0]);  // warm-up
   env->Reset();
   env->Step(pool[0]);  // warm-up
   env->ClearTimings();
@@ -61,6 +74,14 @@ void RunBenchEnv(const BenchEnvOptions& o) {
     for (int s = 0; s < o.round_steps; ++s) env->StepPhysicsOnly(pool[s % pool.size()]);
     physics_s += std::chrono::duration<double>(Clock::now() - t0).count();
     physics_steps += static_cast<long>(o.round_steps) * n;
+
+    if (baseline) {
+      baseline->Reset();
+      t0 = Clock::now();
+      for (int s = 0; s < o.round_steps; ++s) baseline->Step(pool[s % pool.size()]);
+      baseline_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      baseline_steps += static_cast<long>(o.round_steps) * n;
+    }
 
     if (o.analytic_ab) {  // the same physics with the other sphere-heightfield collision
       InstallSphereHeightfieldCollision(!config.env.sim.analytic_sphere_hfield);
@@ -108,6 +129,13 @@ void RunBenchEnv(const BenchEnvOptions& o) {
     result["physics_only_analytic_sphere_hfield_steps_per_s"] = analytic_rate;
     result["analytic_over_mujoco"] = analytic_rate / mujoco_rate;
   }
+  if (baseline) {
+    const double baseline_rate = baseline_steps / baseline_s;
+    result["heightmap_source"] = config.env.heightmap.source;
+    result["baseline_source"] = o.baseline_source;
+    result["baseline_env_steps_per_s"] = baseline_rate;
+    result["step_cost_over_baseline"] = baseline_rate / env_rate;
+  }
   std::ofstream(run.File("bench_env.json")) << result.dump(2) << "\n";
   if (o.json) {
     std::cout << result.dump(2) << std::endl;
@@ -120,6 +148,13 @@ void RunBenchEnv(const BenchEnvOptions& o) {
                  100 * share(t.physics), 100 * share(t.state), 100 * share(t.rewards),
                  100 * share(t.resets), 100 * t.heightmap / t.total,
                  100 * t.observations / t.total);
+    if (baseline) {
+      spdlog::info("heightmap source {}: {:.0f} env steps/s, source {} (baseline): {:.0f}; an "
+                   "env step costs {:.2f}x the baseline's",
+                   config.env.heightmap.source, env_rate, o.baseline_source,
+                   result["baseline_env_steps_per_s"].get<double>(),
+                   result["step_cost_over_baseline"].get<double>());
+    }
     if (o.analytic_ab) {
       spdlog::info("physics only, sphere-heightfield contacts: MuJoCo's {:.0f}, analytic {:.0f} "
                    "env steps/s (x{:.2f})",
@@ -136,6 +171,8 @@ void AddBenchEnvCommand(CLI::App& bench) {
   auto* cmd = bench.add_subcommand("env", "env step cost against physics alone");
   auto o = std::make_shared<BenchEnvOptions>();
   AddConfigOptions(cmd, &o->config, DefaultEnvConfigPath());
+  cmd->add_option("--baseline-source", o->baseline_source,
+                  "also time full steps with this heightmap source (e.g. ground_truth), same run");
   cmd->add_option("--envs", o->envs, "number of envs")
       ->capture_default_str()
       ->check(InRange(1, 65536));
