@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# The closed-loop results of docs/results.md (issue 12) at a scale that fits the 2-core machine:
+# two perception datasets (the scripted walk with per-episode base-height and pitch jitter, and
+# one recorded with the terrain walker itself), one pair of autoencoders (on the walk), three
+# reconstructors (on the walk; on the policy's data; on the policy's data with 4 noisy depth
+# copies), eval-eds of each on both test splits, and the terrain suite of POLICY with every
+# heightmap source: ground truth, the paper's 2 cm noise, each EDS (clean depth), and the
+# policy-data EDSs fed noisy depth. Every step is an ordinary hmloco subcommand.
+#
+#   scripts/closed_loop_results.sh [POLICY] [OUT_DIR] [EPISODES]
+#       (defaults assets/policies/terrain_walk.h5, runs/closed-loop, 20)
+#   SUITES_ONLY=1 scripts/closed_loop_results.sh POLICY OUT      another policy on the same EDSs
+#
+# Prints the closed-loop table (scripts/closed_loop_table.py). Steps whose output exists are
+# skipped, so an interrupted run continues where it stopped.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+HMLOCO=${HMLOCO:-build/hmloco}
+export HMLOCO OMP_WAIT_POLICY=passive
+POLICY=${1:-assets/policies/terrain_walk.h5}
+OUT=${2:-runs/closed-loop}
+EPISODES=${3:-20}
+TAG=$(basename "$POLICY" .h5)
+mkdir -p "$OUT"
+
+if [ -z "${SUITES_ONLY:-}" ]; then
+  [ -f "$OUT/dataset_walk.h5" ] || "$HMLOCO" dataset --out "$OUT/dataset_walk.h5" --samples 8000 \
+    --set dataset.walk.height_jitter=0.05 --set dataset.walk.pitch_jitter=0.05
+  [ -f "$OUT/dataset_policy.h5" ] || "$HMLOCO" dataset --out "$OUT/dataset_policy.h5" \
+    --samples 8000 --checkpoint "$POLICY"
+  for m in depth lidar; do
+    [ -f "$OUT/ae-$m/autoencoder_$m.h5" ] || "$HMLOCO" pretrain-ae --modality "$m" \
+      --dataset "$OUT/dataset_walk.h5" --out "$OUT/ae-$m" --set autoencoder.epochs=4
+  done
+  train() {  # name dataset [--set ...]
+    local name=$1 data=$2
+    shift 2
+    [ -f "$OUT/eds-$name/eds_model.h5" ] || "$HMLOCO" train-eds --dataset "$OUT/dataset_$data.h5" \
+      --modalities depth,lidar --depth-ae "$OUT/ae-depth/autoencoder_depth.h5" \
+      --lidar-ae "$OUT/ae-lidar/autoencoder_lidar.h5" --out "$OUT/eds-$name" "$@"
+    for d in walk policy; do
+      "$HMLOCO" eval-eds --model "$OUT/eds-$name/eds_model.h5" --dataset "$OUT/dataset_$d.h5" \
+        --split test --out "$OUT/eds-$name/eval-on-$d" --json > "$OUT/eval-eds-$name-on-$d.json"
+    done
+  }
+  train walk walk
+  train policy policy
+  train policy-noisy policy --set eds.depth_noise_copies=4
+fi
+
+suite() {  # name [--set ...]
+  local name=$1
+  shift
+  [ -f "$OUT/$TAG-$name/flat_tiles/eval.json" ] ||
+    scripts/terrain_eval.sh "$POLICY" "$OUT/$TAG-$name" "$EPISODES" "$@" > /dev/null
+}
+eds=(--set heightmap.source=eds)
+suite gt
+suite noisy2cm --set heightmap.source=noisy --set heightmap.noise.std=0.02
+suite eds-walk "${eds[@]}" --set heightmap.eds_model="$OUT/eds-walk/eds_model.h5"
+suite eds-policy "${eds[@]}" --set heightmap.eds_model="$OUT/eds-policy/eds_model.h5"
+for m in policy policy-noisy; do
+  suite "eds-$m-noisydepth" "${eds[@]}" --set heightmap.eds_model="$OUT/eds-$m/eds_model.h5" \
+    --set sensors.depth_noise.closed_loop=true
+done
+scripts/closed_loop_table.py "$TAG / ground truth=$OUT/$TAG-gt" \
+  "$TAG / noisy 2 cm=$OUT/$TAG-noisy2cm" "$TAG / EDS (walk data)=$OUT/$TAG-eds-walk" \
+  "$TAG / EDS (policy data)=$OUT/$TAG-eds-policy" \
+  "$TAG / EDS (policy data), noisy depth=$OUT/$TAG-eds-policy-noisydepth" \
+  "$TAG / EDS (policy data, noisy copies), noisy depth=$OUT/$TAG-eds-policy-noisy-noisydepth"
