@@ -70,7 +70,8 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
   SensorBenchmarkResult result;
   result.terrain_rows = terrain.is_plane() ? 0 : terrain.nrow();
   result.terrain_cols = terrain.is_plane() ? 0 : terrain.ncol();
-  Eigen::MatrixXf depth, noisy;
+  Eigen::MatrixXf depth, marched, noisy;
+  double march_ms = 0;
   Eigen::Matrix3Xf points, cloud;
   double depth_ms = 0, lidar_ms = 0, proj_ms = 0, dn_ms = 0, ln_ms = 0, depth_base_ms = 0,
          lidar_base_ms = 0, points_sum = 0;
@@ -92,9 +93,17 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
       mj_forward(m.get(), d.get());
       ++result.placements;
       for (int f = 0; f < options.frames; ++f, ++frame_index) {
+        const auto m0 = Clock::now();
+        camera.RenderRayMarch(d.get(), &marched);
         auto t0 = Clock::now();
+        march_ms += Ms(m0, t0);
         camera.Render(d.get(), &depth);
         auto t1 = Clock::now();
+        const Eigen::ArrayXXf diff = (depth - marched).cwiseAbs().array();
+        result.max_depth_raster_diff =
+            std::max(result.max_depth_raster_diff, static_cast<double>(diff.maxCoeff()));
+        result.depth_raster_pixels_off += (diff > 1e-4f).count();
+        result.depth_pixels += diff.size();
         const int count = lidar.Scan(d.get(), frame_index, &points);
         auto t2 = Clock::now();
         noisy = depth;
@@ -173,6 +182,7 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
     }
   }
   result.depth_ms = depth_ms / fast_frames;
+  result.depth_ms_ray_march = march_ms / fast_frames;
   result.lidar_ms = lidar_ms / fast_frames;
   result.projection_ms = proj_ms / fast_frames;
   result.depth_noise_ms = dn_ms / fast_frames;

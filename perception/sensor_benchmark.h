@@ -25,7 +25,13 @@ struct SensorBenchmarkOptions {
 };
 
 struct SensorBenchmarkResult {
-  double depth_ms = 0.0;         // one depth image (width x height rays), grid ray caster
+  double depth_ms = 0.0;         // one depth image: terrain rasterized, robot geoms ray-cast
+  double depth_ms_ray_march = 0.0;  // the same image with one grid-marched ray per pixel
+  // Largest |rasterized - ray-marched| depth (m) and the pixels differing by more than 1e-4 m
+  // (rays grazing a silhouette edge), over every frame of the fast path.
+  double max_depth_raster_diff = 0.0;
+  int64_t depth_raster_pixels_off = 0;
+  int64_t depth_pixels = 0;
   double lidar_ms = 0.0;         // one LiDAR frame (points_per_frame rays), grid ray caster
   double projection_ms = 0.0;    // projection + gap/nearest filling + medians of one frame
   double depth_noise_ms = 0.0;   // DepthNoiseModel::Apply on one image

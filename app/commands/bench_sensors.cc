@@ -70,6 +70,11 @@ void RunBenchSensors(const BenchSensorsOptions& o) {
   const double samples_per_s = d.frames / std::max(d.seconds, 1e-9);
   nlohmann::json result = {
       {"depth_ms", s.depth_ms},
+      {"depth_ms_ray_march", s.depth_ms_ray_march},
+      {"depth_raster_speedup", s.depth_ms > 0 ? s.depth_ms_ray_march / s.depth_ms : 0.0},
+      {"max_depth_raster_diff_m", s.max_depth_raster_diff},
+      {"depth_raster_pixels_off", s.depth_raster_pixels_off},
+      {"depth_pixels", s.depth_pixels},
       {"lidar_ms", s.lidar_ms},
       {"projection_ms", s.projection_ms},
       {"depth_noise_ms", s.depth_noise_ms},
@@ -95,6 +100,10 @@ void RunBenchSensors(const BenchSensorsOptions& o) {
   if (o.json) {
     std::cout << result.dump(2) << std::endl;
   } else {
+    spdlog::info("depth {:.3f} ms rasterized vs {:.3f} ms ray-marched ({:.1f}x; {} of {} pixels "
+                 "differ by > 0.1 mm, max {:.2g} m)",
+                 s.depth_ms, s.depth_ms_ray_march, s.depth_ms_ray_march / s.depth_ms,
+                 s.depth_raster_pixels_off, s.depth_pixels, s.max_depth_raster_diff);
     spdlog::info("depth {:.3f} ms (mj_ray {:.2f} ms, {:.0f}x), LiDAR {:.3f} ms (mj_ray {:.2f} ms, "
                  "{:.0f}x), projection {:.3f} ms per frame per env",
                  s.depth_ms, s.depth_ms_mj_ray, s.depth_ms_mj_ray / s.depth_ms, s.lidar_ms,

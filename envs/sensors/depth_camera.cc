@@ -17,6 +17,10 @@ DepthCamera::DepthCamera(const mjModel* m, std::shared_ptr<const TerrainGrid> te
   const int w = config_.width, h = config_.height;
   const double fx = 0.5 * w / std::tan(0.5 * config_.hfov_deg * kDegToRad);
   const double fy = 0.5 * h / std::tan(0.5 * config_.vfov_deg * kDegToRad);
+  intrinsics_ = {w, h, fx, fy};
+  terrain_depth_.resize(static_cast<size_t>(w) * h);
+  tiles_x_ = (w + kTile - 1) / kTile;
+  tiles_y_ = (h + kTile - 1) / kTile;
   dirs_.resize(3, static_cast<Eigen::Index>(w) * h);
   axial_.resize(static_cast<Eigen::Index>(w) * h);
   for (int col = 0; col < w; ++col) {
@@ -28,15 +32,42 @@ DepthCamera::DepthCamera(const mjModel* m, std::shared_ptr<const TerrainGrid> te
       max_half_angle_ = std::max(max_half_angle_, std::acos(axial_[k]));
     }
   }
+  tile_dirs_.resize(3, tiles_x_ * tiles_y_);
+  tile_radius_.setZero(tiles_x_ * tiles_y_);
+  tile_robot_.assign(tiles_x_ * tiles_y_, 0);
+  for (int tx = 0; tx < tiles_x_; ++tx) {
+    for (int ty = 0; ty < tiles_y_; ++ty) {
+      const int t = tx * tiles_y_ + ty;
+      const int c0 = tx * kTile, c1 = std::min(w, c0 + kTile) - 1;
+      const int r0 = ty * kTile, r1 = std::min(h, r0 + kTile) - 1;
+      const Eigen::Vector3d centre = (dirs_.col(static_cast<Eigen::Index>(c0) * h + r0) +
+                                      dirs_.col(static_cast<Eigen::Index>(c1) * h + r1))
+                                         .normalized();
+      tile_dirs_.col(t) = centre;
+      for (int col = c0; col <= c1; ++col) {
+        for (int row = r0; row <= r1; ++row) {
+          const double cosine = std::clamp(
+              centre.dot(dirs_.col(static_cast<Eigen::Index>(col) * h + row)), -1.0, 1.0);
+          tile_radius_[t] = std::max(tile_radius_[t], std::acos(cosine) + 1e-9);
+        }
+      }
+    }
+  }
 }
 
-void DepthCamera::Render(const mjData* d, Eigen::MatrixXf* depth) { RenderImpl<false>(d, depth); }
+void DepthCamera::Render(const mjData* d, Eigen::MatrixXf* depth) {
+  RenderImpl<Method::kRaster>(d, depth);
+}
+
+void DepthCamera::RenderRayMarch(const mjData* d, Eigen::MatrixXf* depth) {
+  RenderImpl<Method::kRayMarch>(d, depth);
+}
 
 void DepthCamera::RenderMjRay(const mjData* d, Eigen::MatrixXf* depth) {
-  RenderImpl<true>(d, depth);
+  RenderImpl<Method::kMjRay>(d, depth);
 }
 
-template <bool kMjRay>
+template <DepthCamera::Method kMethod>
 void DepthCamera::RenderImpl(const mjData* d, Eigen::MatrixXf* depth) {
   const int w = config_.width, h = config_.height;
   if (depth->rows() != h || depth->cols() != w) depth->resize(h, w);
@@ -45,16 +76,43 @@ void DepthCamera::RenderImpl(const mjData* d, Eigen::MatrixXf* depth) {
   // Optical axis = -z of the camera frame (third column of mat, negated).
   const mjtNum axis[3] = {-mat[2], -mat[5], -mat[8]};
   caster_.BeginFrame(d, pos, axis, 0.0, max_half_angle_ + 1e-6);
-  float* out = depth->data();  // column-major, matches dirs_ order
   const double min_range = config_.min_range, max_range = config_.max_range;
+  if constexpr (kMethod == Method::kRaster) {
+    RenderTerrainDepth(caster_.terrain(), pos, mat, intrinsics_, max_range, &raster_,
+                       terrain_depth_.data());
+    for (Eigen::Index t = 0; t < tile_dirs_.cols(); ++t) {
+      const double* c = tile_dirs_.col(t).data();
+      const mjtNum dir[3] = {mat[0] * c[0] + mat[1] * c[1] + mat[2] * c[2],
+                             mat[3] * c[0] + mat[4] * c[1] + mat[5] * c[2],
+                             mat[6] * c[0] + mat[7] * c[1] + mat[8] * c[2]};
+      tile_robot_[t] = caster_.RobotNear(dir, tile_radius_[t]);
+    }
+  }
+  float* out = depth->data();  // column-major, matches dirs_ order
   for (Eigen::Index k = 0; k < dirs_.cols(); ++k) {
     const double* c = dirs_.col(k).data();
     const mjtNum dir[3] = {mat[0] * c[0] + mat[1] * c[1] + mat[2] * c[2],
                            mat[3] * c[0] + mat[4] * c[1] + mat[5] * c[2],
                            mat[6] * c[0] + mat[7] * c[1] + mat[8] * c[2]};
-    const double max_dist = max_range / axial_[k];
-    const double t = kMjRay ? caster_.CastMjRay(dir, max_dist) : caster_.Cast(dir, max_dist);
-    double z = t < 0 ? max_range : t * axial_[k];
+    double z = max_range;  // axial depth of the nearest hit; misses read max_range
+    if constexpr (kMethod == Method::kRaster) {
+      const double terrain_z = terrain_depth_[k];  // +inf: no terrain within max_range
+      const double reach = std::isinf(terrain_z) ? max_range : terrain_z;
+      const int col = static_cast<int>(k / h), row = static_cast<int>(k % h);
+      const bool robot = tile_robot_[(col / kTile) * tiles_y_ + row / kTile];
+      // Robot geoms in front of the terrain.
+      const double t = robot ? caster_.CastRobot(dir, reach / axial_[k]) : -1.0;
+      if (t >= 0) {
+        z = t * axial_[k];
+      } else if (!std::isinf(terrain_z)) {
+        z = terrain_z;
+      }
+    } else {
+      const double max_dist = max_range / axial_[k];
+      const double t = kMethod == Method::kMjRay ? caster_.CastMjRay(dir, max_dist)
+                                                 : caster_.Cast(dir, max_dist);
+      if (t >= 0) z = t * axial_[k];
+    }
     if (z < min_range) z = 0.0;
     out[k] = static_cast<float>(std::min(z, max_range));
   }

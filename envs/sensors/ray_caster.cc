@@ -82,12 +82,14 @@ void RayCaster::BeginFrame(const mjData* d, const mjtNum origin[3], const mjtNum
       cone.contains_origin = true;
       cone.near = 0.0;
       cone.cos_half = -1.0;
+      cone.half = M_PI;
       ++num_active_;
       continue;
     }
     cone.contains_origin = false;
     for (int i = 0; i < 3; ++i) cone.axis[i] = c[i] / dist;
     const double half = std::asin(r / dist);
+    cone.half = half;
     cone.cos_half = std::cos(half);
     cone.near = dist - r;
     const double polar = std::acos(std::clamp(mju_dot3(cone.axis, axis), -1.0, 1.0));
@@ -96,7 +98,7 @@ void RayCaster::BeginFrame(const mjData* d, const mjtNum origin[3], const mjtNum
   }
 }
 
-double RayCaster::Cast(const mjtNum dir[3], double max_dist) const {
+double RayCaster::CastRobot(const mjtNum dir[3], double max_dist) const {
   double best = max_dist;
   bool hit = false;
   for (int k = 0; k < num_active_; ++k) {
@@ -113,9 +115,23 @@ double RayCaster::Cast(const mjtNum dir[3], double max_dist) const {
       hit = true;
     }
   }
-  const double t = terrain_->Intersect(origin_, dir, best);
-  if (t >= 0) return t;
   return hit ? best : -1.0;
+}
+
+bool RayCaster::RobotNear(const mjtNum dir[3], double angle) const {
+  for (int k = 0; k < num_active_; ++k) {
+    const GeomCone& cone = cones_[k];
+    if (cone.contains_origin || cone.half + angle >= M_PI) return true;
+    if (mju_dot3(dir, cone.axis) >= std::cos(cone.half + angle)) return true;
+  }
+  return false;
+}
+
+double RayCaster::Cast(const mjtNum dir[3], double max_dist) const {
+  const double robot = CastRobot(dir, max_dist);
+  const double t = terrain_->Intersect(origin_, dir, robot >= 0 ? robot : max_dist);
+  if (t >= 0) return t;
+  return robot;
 }
 
 double RayCaster::CastMjRay(const mjtNum dir[3], double max_dist, int* geom_id) const {

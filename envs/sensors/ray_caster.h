@@ -36,6 +36,12 @@ class RayCaster {
 
   // Distance to the nearest hit along the unit direction `dir` within max_dist, or -1.
   double Cast(const mjtNum dir[3], double max_dist) const;
+  // The same against the robot's geoms only (the terrain drawn otherwise, e.g. rasterized).
+  double CastRobot(const mjtNum dir[3], double max_dist) const;
+  // False when no ray within `angle` (rad) of the unit direction `dir` can meet a robot geom this
+  // frame (none of the geoms' bounding cones reaches it): CastRobot then returns -1 for all.
+  bool RobotNear(const mjtNum dir[3], double angle) const;
+  const TerrainGrid& terrain() const { return *terrain_; }
   // The same with mj_ray over the whole scene (same geom groups; bodyexclude = the mount body when
   // housing geoms are excluded, else -1), for the benchmark and the agreement tests.
   // geom_id (optional) receives mj_ray's hit geom, -1 for none.
@@ -52,6 +58,7 @@ class RayCaster {
     bool contains_origin = false;
     double axis[3] = {0, 0, 0};  // unit direction to the sphere centre
     double cos_half = 1.0;       // cos of the sphere's angular radius
+    double half = 0.0;           // the angular radius (rad)
     double near = 0.0;           // distance to the sphere (lower bound on any hit)
   };
 

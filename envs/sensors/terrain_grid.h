@@ -26,6 +26,12 @@ class TerrainGrid {
   bool is_plane() const { return is_plane_; }
   int nrow() const { return nrow_; }
   int ncol() const { return ncol_; }
+  // Heightfield layout: point (row r, col c) lies at world (x0 + c dx, y0 + r dy, height(r, c)).
+  double x0() const { return x0_; }
+  double y0() const { return y0_; }
+  double dx() const { return dx_; }
+  double dy() const { return dy_; }
+  float height(int r, int c) const { return H(r, c); }
 
   // Nearest intersection distance t in [0, max_dist] of origin + t * dir with the terrain, or -1.
   // dir need not be unit (t is then in units of |dir|). Triangles are two-sided, as in MuJoCo.

@@ -350,6 +350,59 @@ TEST(DepthCamera, SeesTheRobotAndMatchesMjRayOnHeightfield) {
   EXPECT_NEAR(depth(ir, ic), -t * ray.z(), 1e-5);
 }
 
+// The rasterized terrain against one grid-marched ray per pixel, on stairs, boxes and rough
+// ground, from cameras placed and turned at random (pitched, rolled, some near the steps): the
+// same depth at every pixel centre but the few whose ray grazes a silhouette edge.
+TEST(DepthCamera, RasterizedTerrainEqualsTheRayMarchPerPixel) {
+  TerrainConfig tc;
+  tc.types = {"stairs_up", "rough", "boxes", "stairs_down"};
+  tc.num_levels = 3;
+  tc.tile_size = 4.0;
+  tc.platform = 1.0;
+  tc.border = 0.5;
+  tc.seed = 4;
+  const TerrainMap map(tc);
+  const MjModelPtr m = BuildSceneModel(RobotConfig{}, SimConfig{}, map);
+  MjDataPtr d(mj_makeData(m.get()));
+  auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
+  DepthCamera camera(m.get(), grid, DepthCameraConfig{});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXf raster, march;
+  int64_t pixels = 0, off = 0, near_range = 0, robot_pixels = 0;
+  for (int pose = 0; pose < 24; ++pose) {
+    mj_resetData(m.get(), d.get());
+    const Eigen::Vector2d c = map.TileCenter(pose % 3, (pose / 3) % 4);
+    d->qpos[0] = c.x() + 1.5 * u(rng);
+    d->qpos[1] = c.y() + 1.5 * u(rng);
+    d->qpos[2] = map.Height(d->qpos[0], d->qpos[1]) + 0.5 + 0.3 * (u(rng) + 1.0);
+    // A random heading, up to +-0.6 rad of pitch and +-0.4 of roll on the free joint.
+    const double yaw = M_PI * u(rng), pitch = 0.6 * u(rng), roll = 0.4 * u(rng);
+    mjtNum q[4], qy[4], qp[4], qr[4], tmp[4];
+    const mjtNum z[3] = {0, 0, 1}, y[3] = {0, 1, 0}, x[3] = {1, 0, 0};
+    mju_axisAngle2Quat(qy, z, yaw);
+    mju_axisAngle2Quat(qp, y, pitch);
+    mju_axisAngle2Quat(qr, x, roll);
+    mju_mulQuat(tmp, qy, qp);
+    mju_mulQuat(q, tmp, qr);
+    mju_copy4(d->qpos + 3, q);
+    mj_forward(m.get(), d.get());
+    camera.Render(d.get(), &raster);
+    camera.RenderRayMarch(d.get(), &march);
+    for (Eigen::Index k = 0; k < raster.size(); ++k) {
+      const double a = raster.data()[k], b = march.data()[k];
+      ++pixels;
+      if (b > 0.0 && b < 2.999) ++near_range;
+      if (std::abs(a - b) > 1e-4) ++off;
+    }
+    // Robot pixels: nearer than the terrain alone would be (the ray march sees the robot too).
+    robot_pixels += ((march.array() + 1e-3f) < raster.array()).count();
+  }
+  EXPECT_GT(near_range, pixels / 4);  // most frames see terrain within range
+  EXPECT_EQ(robot_pixels, 0);  // both methods see the same robot pixels (counted in `off`)
+  EXPECT_LT(off, pixels / 2000) << off << " of " << pixels << " pixels differ";
+}
+
 TEST(Lidar, PlanePointsInFovBeyondBlindZoneAtAnalyticHeight) {
   const double h = 1.2;
   const MjModelPtr m = PlaneScene(h, 0.5);
