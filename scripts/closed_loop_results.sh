@@ -10,6 +10,7 @@
 #   scripts/closed_loop_results.sh [POLICY] [OUT_DIR] [EPISODES]
 #       (defaults assets/policies/terrain_walk.h5, runs/closed-loop, 20)
 #   SUITES_ONLY=1 scripts/closed_loop_results.sh POLICY OUT      another policy on the same EDSs
+#   SUITES="gt eds-policy" ...       only these suites (default: all six below)
 #
 # Prints the closed-loop table (scripts/closed_loop_table.py). Steps whose output exists are
 # skipped, so an interrupted run continues where it stopped.
@@ -48,9 +49,11 @@ if [ -z "${SUITES_ONLY:-}" ]; then
   train policy-noisy policy --set eds.depth_noise_copies=4
 fi
 
+SUITES=${SUITES:-gt noisy2cm eds-walk eds-policy eds-policy-noisydepth eds-policy-noisy-noisydepth}
 suite() {  # name [--set ...]
   local name=$1
   shift
+  [[ " $SUITES " == *" $name "* ]] || return 0
   [ -f "$OUT/$TAG-$name/flat_tiles/eval.json" ] ||
     scripts/terrain_eval.sh "$POLICY" "$OUT/$TAG-$name" "$EPISODES" "$@" > /dev/null
 }
@@ -63,8 +66,9 @@ for m in policy policy-noisy; do
   suite "eds-$m-noisydepth" "${eds[@]}" --set heightmap.eds_model="$OUT/eds-$m/eds_model.h5" \
     --set sensors.depth_noise.closed_loop=true
 done
-scripts/closed_loop_table.py "$TAG / ground truth=$OUT/$TAG-gt" \
-  "$TAG / noisy 2 cm=$OUT/$TAG-noisy2cm" "$TAG / EDS (walk data)=$OUT/$TAG-eds-walk" \
-  "$TAG / EDS (policy data)=$OUT/$TAG-eds-policy" \
-  "$TAG / EDS (policy data), noisy depth=$OUT/$TAG-eds-policy-noisydepth" \
-  "$TAG / EDS (policy data, noisy copies), noisy depth=$OUT/$TAG-eds-policy-noisy-noisydepth"
+declare -A label=([gt]="ground truth" [noisy2cm]="noisy 2 cm" [eds-walk]="EDS (walk data)"
+  [eds-policy]="EDS (policy data)" [eds-policy-noisydepth]="EDS (policy data), noisy depth"
+  [eds-policy-noisy-noisydepth]="EDS (policy data, noisy copies), noisy depth")
+rows=()
+for name in $SUITES; do rows+=("$TAG / ${label[$name]}=$OUT/$TAG-$name"); done
+scripts/closed_loop_table.py "${rows[@]}"
