@@ -1,5 +1,5 @@
-# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage3.yaml
-# resolved, warm-started from terrain_walk_stage2.h5 (docs/benchmarks.md: "Stage 3").
+# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage4.yaml
+# resolved, warm-started from terrain_walk_stage3.h5 (docs/benchmarks.md: "Stage 4").
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
@@ -53,7 +53,7 @@ terrain:
   seed: 1
   curriculum: true
   max_init_level: 2
-  type_shares: [1, 1, 1, 1, 4, 2, 2]
+  type_shares: [1, 1, 1, 1, 4, 4, 2]
 heightmap:
   enabled: true
   source: ground_truth
@@ -171,7 +171,7 @@ ppo:
   lam: 0.95
   max_iterations: 6000
 runner:
-  name: terrain_stage3
+  name: terrain_stage4
   save_interval: 100
-  seed: 3
-  max_wall_clock_s: 5400
+  seed: 4
+  max_wall_clock_s: 6000

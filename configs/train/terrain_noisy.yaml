@@ -16,4 +16,4 @@ heightmap:
 runner:
   name: terrain_noisy
   seed: 5
-  max_wall_clock_s: 1800
+  max_wall_clock_s: 1500

@@ -1,6 +1,6 @@
 # Stage 2 of the terrain walker: continues assets/policies/terrain_walk_stage1.h5 (stage 1,
 # configs/train/terrain.yaml) where stage 1 stalled, on stairs and boxes (levels 0-1 of 10
-# after 17.5M steps while slopes and rough reached 6); its result ships as terrain_walk.h5:
+# after 17.5M steps while slopes and rough reached 6); its result is kept as terrain_walk_stage2.h5:
 #   hmloco train --config configs/train/terrain_stage2.yaml --init-from assets/policies/terrain_walk_stage1.h5
 # Three changes against stage 1, each a lever named in docs/benchmarks.md:
 #   - twice the envs on stairs up, stairs down and boxes (terrain.type_shares);

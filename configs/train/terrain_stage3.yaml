@@ -1,7 +1,8 @@
-# Stage 3 of the terrain walker: continues assets/policies/terrain_walk.h5 (stage 2,
-# configs/train/terrain_stage2.yaml) on the type that moved least. After stage 2 the curriculum
+# Stage 3 of the terrain walker: continues assets/policies/terrain_walk_stage2.h5 (stage 2,
+# configs/train/terrain_stage2.yaml) on the type that moved least; its result is kept as
+# terrain_walk_stage3.h5. After stage 2 the curriculum
 # had stairs up at level 1.5 of 10 (5-8 cm risers) while boxes reached 5.5 and stairs down 3.2:
-#   hmloco train --config configs/train/terrain_stage3.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage3.yaml --init-from assets/policies/terrain_walk_stage2.h5
 # One change against stage 2 (so that, unlike stage 2, what it does is attributable to it):
 #   - stairs up gets 4 of every 12 envs (twice its stage-2 share); stairs down and boxes keep 2,
 #     flat, the slopes and rough keep 1 each so that they are not forgotten.
