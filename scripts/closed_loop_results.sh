@@ -58,8 +58,10 @@ suite() {  # name [--set ...]
     scripts/terrain_eval.sh "$POLICY" "$OUT/$TAG-$name" "$EPISODES" "$@" > /dev/null
 }
 eds=(--set heightmap.source=eds)
-suite gt
-suite noisy2cm --set heightmap.source=noisy --set heightmap.noise.std=0.02
+# Every source is set in full: a policy trained on another source keeps it in its config.
+suite gt --set heightmap.source=ground_truth
+suite noisy2cm --set heightmap.source=noisy --set heightmap.noise.std=0.02 \
+  --set heightmap.noise.offset_std=0
 suite eds-walk "${eds[@]}" --set heightmap.eds_model="$OUT/eds-walk/eds_model.h5"
 suite eds-policy "${eds[@]}" --set heightmap.eds_model="$OUT/eds-policy/eds_model.h5"
 for m in policy policy-noisy; do
