@@ -25,7 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<FieldRow> Rows(EnvConfig c) {
+// Every field of a config struct as its table lists it (EnvConfig, AppConfig, SensorsConfig, ...).
+template <typename Config>
+std::vector<FieldRow> Rows(Config c) {
   std::vector<FieldRow> rows;
   ListFields list(&rows);
   Fields(list, c);
@@ -116,25 +118,18 @@ int MoveRangedNumbers(const std::vector<FieldRow>& rows, YAML::Node node) {
   return moved;
 }
 
-std::vector<FieldRow> AppRows(AppConfig c) {
-  std::vector<FieldRow> rows;
-  ListFields list(&rows);
-  Fields(list, c);
-  return rows;
-}
-
 // A field listed by the table but not read would keep its default: move every ranged number,
 // write, read back, and expect every one of them changed (env and learning sections).
 TEST(EnvConfigFields, EveryListedNumberIsReadFromYaml) {
   AppConfig config = LoadAppConfig(DefaultEnvConfigPath(), {});
-  const std::vector<FieldRow> rows = AppRows(config);
+  const std::vector<FieldRow> rows = Rows(config);
   YAML::Node node(YAML::NodeType::Map);
   WriteFields writer(node);
   Fields(writer, config);
   node["rewards"] = WriteEnvConfig(config.env)["rewards"];
   EXPECT_GT(MoveRangedNumbers(rows, node), 70);
   const std::vector<FieldRow> read =
-      AppRows(LoadAppConfig(WriteFile("changed.yaml", YamlText(node)), {}));
+      Rows(LoadAppConfig(WriteFile("changed.yaml", YamlText(node)), {}));
   ASSERT_EQ(read.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     double lo = 0, hi = 0;
@@ -168,7 +163,7 @@ TEST(EnvConfigFields, EveryListedEdsTrainingNumberIsReadFromYaml) {
 }
 
 TEST(EnvConfigFields, ListedConstraintsAreEnforcedNamingTheKey) {
-  for (const FieldRow& row : AppRows(LoadAppConfig(DefaultEnvConfigPath(), {}))) {
+  for (const FieldRow& row : Rows(LoadAppConfig(DefaultEnvConfigPath(), {}))) {
     double lo = 0, hi = 0;
     if (!RangeOf(row, &lo, &hi) || hi > 1e8) continue;
     const std::string set = row.key + "=" + std::to_string(hi * 2 + 1);
@@ -179,13 +174,6 @@ TEST(EnvConfigFields, ListedConstraintsAreEnforcedNamingTheKey) {
       EXPECT_NE(std::string(e.what()).find(row.key), std::string::npos) << e.what();
     }
   }
-}
-
-std::vector<FieldRow> SensorRows(SensorsConfig c) {
-  std::vector<FieldRow> rows;
-  ListFields list(&rows);
-  Fields(list, c);
-  return rows;
 }
 
 // A dataset's sensors_config (the JSON its recorder wrote) reads back through the sensors' field
@@ -199,9 +187,9 @@ TEST(EnvConfigFields, DatasetSensorsJsonReadsBackToTheRecordingConfig) {
   sensors.depth_noise.stereo = false;
   sensors.depth_noise.closed_loop = true;
   sensors.lidar_noise.range_std = 0.03;
-  const std::vector<FieldRow> written = SensorRows(sensors);
+  const std::vector<FieldRow> written = Rows(sensors);
   const std::vector<FieldRow> read =
-      SensorRows(ReadDatasetSensors(SensorsConfigToJson(sensors), "d.h5"));
+      Rows(ReadDatasetSensors(SensorsConfigToJson(sensors), "d.h5"));
   ASSERT_EQ(read.size(), written.size());
   for (size_t i = 0; i < read.size(); ++i) {
     EXPECT_EQ(read[i].key, written[i].key);
