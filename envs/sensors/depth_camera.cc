@@ -77,44 +77,49 @@ void DepthCamera::RenderImpl(const mjData* d, Eigen::MatrixXf* depth) {
   const mjtNum axis[3] = {-mat[2], -mat[5], -mat[8]};
   caster_.BeginFrame(d, pos, axis, 0.0, max_half_angle_ + 1e-6);
   const double min_range = config_.min_range, max_range = config_.max_range;
+  float* out = depth->data();  // column-major, matches dirs_ order
+  // Axial depth of the nearest hit (misses read max_range) -> the sensor's reading.
+  const auto reading = [&](double z) {
+    return static_cast<float>(z < min_range ? 0.0 : std::min(z, max_range));
+  };
+  // A camera-frame direction c in the world.
+  const auto to_world = [&](const double* c, mjtNum dir[3]) {
+    for (int i = 0; i < 3; ++i) {
+      dir[i] = mat[3 * i] * c[0] + mat[3 * i + 1] * c[1] + mat[3 * i + 2] * c[2];
+    }
+  };
   if constexpr (kMethod == Method::kRaster) {
     RenderTerrainDepth(caster_.terrain(), pos, mat, intrinsics_, max_range, &raster_,
                        terrain_depth_.data());
     for (Eigen::Index t = 0; t < tile_dirs_.cols(); ++t) {
-      const double* c = tile_dirs_.col(t).data();
-      const mjtNum dir[3] = {mat[0] * c[0] + mat[1] * c[1] + mat[2] * c[2],
-                             mat[3] * c[0] + mat[4] * c[1] + mat[5] * c[2],
-                             mat[6] * c[0] + mat[7] * c[1] + mat[8] * c[2]};
+      mjtNum dir[3];
+      to_world(tile_dirs_.col(t).data(), dir);
       tile_robot_[t] = caster_.RobotNear(dir, tile_radius_[t]);
     }
-  }
-  float* out = depth->data();  // column-major, matches dirs_ order
-  for (Eigen::Index k = 0; k < dirs_.cols(); ++k) {
-    const double* c = dirs_.col(k).data();
-    const mjtNum dir[3] = {mat[0] * c[0] + mat[1] * c[1] + mat[2] * c[2],
-                           mat[3] * c[0] + mat[4] * c[1] + mat[5] * c[2],
-                           mat[6] * c[0] + mat[7] * c[1] + mat[8] * c[2]};
-    double z = max_range;  // axial depth of the nearest hit; misses read max_range
-    if constexpr (kMethod == Method::kRaster) {
-      const double terrain_z = terrain_depth_[k];  // +inf: no terrain within max_range
-      const double reach = std::isinf(terrain_z) ? max_range : terrain_z;
-      const int col = static_cast<int>(k / h), row = static_cast<int>(k % h);
-      const bool robot = tile_robot_[(col / kTile) * tiles_y_ + row / kTile];
-      // Robot geoms in front of the terrain.
-      const double t = robot ? caster_.CastRobot(dir, reach / axial_[k]) : -1.0;
-      if (t >= 0) {
-        z = t * axial_[k];
-      } else if (!std::isinf(terrain_z)) {
-        z = terrain_z;
+    for (int col = 0; col < w; ++col) {
+      const uint8_t* tiles = tile_robot_.data() + static_cast<size_t>(col / kTile) * tiles_y_;
+      for (int row = 0; row < h; ++row) {
+        const Eigen::Index k = static_cast<Eigen::Index>(col) * h + row;
+        const double terrain_z = terrain_depth_[k];  // +inf: no terrain within max_range
+        double z = std::isinf(terrain_z) ? max_range : terrain_z;
+        if (tiles[row / kTile]) {  // robot geoms in front of the terrain
+          mjtNum dir[3];
+          to_world(dirs_.col(k).data(), dir);
+          const double t = caster_.CastRobot(dir, z / axial_[k]);
+          if (t >= 0) z = t * axial_[k];
+        }
+        out[k] = reading(z);
       }
-    } else {
-      const double max_dist = max_range / axial_[k];
-      const double t = kMethod == Method::kMjRay ? caster_.CastMjRay(dir, max_dist)
-                                                 : caster_.Cast(dir, max_dist);
-      if (t >= 0) z = t * axial_[k];
     }
-    if (z < min_range) z = 0.0;
-    out[k] = static_cast<float>(std::min(z, max_range));
+    return;
+  }
+  for (Eigen::Index k = 0; k < dirs_.cols(); ++k) {
+    mjtNum dir[3];
+    to_world(dirs_.col(k).data(), dir);
+    const double max_dist = max_range / axial_[k];
+    const double t = kMethod == Method::kMjRay ? caster_.CastMjRay(dir, max_dist)
+                                               : caster_.Cast(dir, max_dist);
+    out[k] = reading(t >= 0 ? t * axial_[k] : max_range);
   }
 }
 
