@@ -139,6 +139,18 @@ void TerrainGrid::Finish() {
       block_max_[static_cast<size_t>(br) * nbcol_ + bc] = hi;
     }
   }
+  nrrow_ = (nbrow_ + kRegion - 1) / kRegion;
+  nrcol_ = (nbcol_ + kRegion - 1) / kRegion;
+  region_min_.assign(static_cast<size_t>(nrrow_) * nrcol_, std::numeric_limits<float>::max());
+  region_max_.assign(static_cast<size_t>(nrrow_) * nrcol_, std::numeric_limits<float>::lowest());
+  for (int br = 0; br < nbrow_; ++br) {
+    for (int bc = 0; bc < nbcol_; ++bc) {
+      const size_t b = static_cast<size_t>(br) * nbcol_ + bc;
+      const size_t g = static_cast<size_t>(br / kRegion) * nrcol_ + bc / kRegion;
+      region_min_[g] = std::min(region_min_[g], block_min_[b]);
+      region_max_[g] = std::max(region_max_[g], block_max_[b]);
+    }
+  }
 }
 
 double TerrainGrid::Intersect(const mjtNum origin[3], const mjtNum dir[3], double max_dist) const {
@@ -201,9 +213,11 @@ double TerrainGrid::IntersectGrid(const mjtNum origin[3], const mjtNum dir[3],
     return false;
   };
   const auto visit_block = [&](int bc, int br, double ta, double tb) {
-    const double za = oz + ta * dz, zb = oz + tb * dz;
+    // Only the part of the ray inside the block's height range can meet its cells: a ray
+    // descending onto flat ground walks the one or two cells where it is within the block's
+    // heights, not all the cells it crosses above them.
     const size_t k = static_cast<size_t>(br) * nbcol_ + bc;
-    if (std::min(za, zb) > block_max_[k] + kMargin || std::max(za, zb) < block_min_[k] - kMargin) {
+    if (!ClipSlab(oz, dz, block_min_[k] - kMargin, block_max_[k] + kMargin, &ta, &tb)) {
       return false;
     }
     const int c_lo = bc * kBlock, c_hi = std::min(c_lo + kBlock, ncol_ - 1) - 1;
@@ -211,8 +225,19 @@ double TerrainGrid::IntersectGrid(const mjtNum origin[3], const mjtNum dir[3],
     return WalkCells(u0, v0, du, dv, ta, tb, c_lo, c_hi, r_lo, r_hi, visit_cell);
   };
   const double inv_b = 1.0 / kBlock;
-  WalkCells(u0 * inv_b, v0 * inv_b, du * inv_b, dv * inv_b, t0, t1, 0, nbcol_ - 1, 0, nbrow_ - 1,
-            visit_block);
+  const auto visit_region = [&](int gc, int gr, double ta, double tb) {
+    const size_t k = static_cast<size_t>(gr) * nrcol_ + gc;
+    if (!ClipSlab(oz, dz, region_min_[k] - kMargin, region_max_[k] + kMargin, &ta, &tb)) {
+      return false;
+    }
+    const int bc_lo = gc * kRegion, bc_hi = std::min(bc_lo + kRegion, nbcol_) - 1;
+    const int br_lo = gr * kRegion, br_hi = std::min(br_lo + kRegion, nbrow_) - 1;
+    return WalkCells(u0 * inv_b, v0 * inv_b, du * inv_b, dv * inv_b, ta, tb, bc_lo, bc_hi, br_lo,
+                     br_hi, visit_block);
+  };
+  const double inv_g = inv_b / kRegion;
+  WalkCells(u0 * inv_g, v0 * inv_g, du * inv_g, dv * inv_g, t0, t1, 0, nrcol_ - 1, 0, nrrow_ - 1,
+            visit_region);
   return hit;
 }
 

@@ -42,7 +42,11 @@ class TerrainGrid {
   double Height(double x, double y) const;
 
  private:
-  static constexpr int kBlock = 8;  // cells per block side of the coarse bound grid
+  // Two levels of height bounds over the cells: blocks of kBlock x kBlock cells, and regions of
+  // kRegion x kRegion blocks (64 x 64 cells, 3.2 m at 5 cm) that a long LiDAR ray crosses in a
+  // few steps instead of one per block.
+  static constexpr int kBlock = 8;   // cells per block side
+  static constexpr int kRegion = 8;  // blocks per region side
 
   void Finish();  // heights range and block bounds from heights_
   double IntersectGrid(const mjtNum origin[3], const mjtNum dir[3], double max_dist) const;
@@ -61,6 +65,9 @@ class TerrainGrid {
   int nbrow_ = 0, nbcol_ = 0;
   std::vector<float> block_min_;  // (nbrow x nbcol) row-major: min corner height per block
   std::vector<float> block_max_;  // (nbrow x nbcol) row-major: max corner height per block
+  int nrrow_ = 0, nrcol_ = 0;
+  std::vector<float> region_min_;  // (nrrow x nrcol) row-major: min of its blocks' minima
+  std::vector<float> region_max_;  // (nrrow x nrcol) row-major: max of its blocks' maxima
 };
 
 }  // namespace hmloco
