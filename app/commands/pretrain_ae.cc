@@ -104,7 +104,7 @@ void RunPretrainAe(const PretrainAeOptions& o) {
   eds::EpochCsv csv(run.File("metrics.csv"), false);
   // Ctrl-C ends training after the current batch; that epoch is validated, the best file kept.
   InterruptScope interrupt;
-  const eds::AutoencoderTrainResult result = trainer->Train(
+  const eds::TrainResult result = trainer->Train(
       best_file,
       [&](const eds::EpochStats& s) {
         csv.Write(s);

@@ -158,7 +158,7 @@ void RunTrainEds(const TrainEdsOptions& o) {
   };
   // Ctrl-C ends training after the current batch; that epoch is validated, the best file kept.
   InterruptScope interrupt;
-  const eds::EdsTrainResult result =
+  const eds::TrainResult result =
       trainer->Train(best_file, on_epoch, &interrupt.flag(), &comm);
   if (!comm.is_root()) return;
   if (result.interrupted) {

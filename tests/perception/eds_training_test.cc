@@ -105,6 +105,17 @@ AutoencoderTrainConfig TinyAutoencoderConfig(int epochs) {
   return c;
 }
 
+// The trainer's inputs without recorded depth noise (only the noisy-copies test sets it).
+EdsTrainInputs Inputs(bool use_depth, bool use_lidar, const std::string& depth_ae,
+                      const std::string& lidar_ae) {
+  EdsTrainInputs in;
+  in.use_depth = use_depth;
+  in.use_lidar = use_lidar;
+  in.depth_autoencoder = depth_ae;
+  in.lidar_autoencoder = lidar_ae;
+  return in;
+}
+
 EdsTrainConfig TinyEdsConfig(int epochs) {
   EdsTrainConfig c;
   c.optim.epochs = epochs;
@@ -252,8 +263,7 @@ TEST_F(TinyTraining, AutoencoderValidationLossFallsAndTheBestFileReproducesIt) {
   EXPECT_EQ(trainer.num_train_frames(), train_frames);
   const std::string best = (*dir_ / "ae_test.h5").string();
   std::vector<EpochStats> seen;
-  const AutoencoderTrainResult r =
-      trainer.Train(best, [&](const EpochStats& s) { seen.push_back(s); });
+  const TrainResult r = trainer.Train(best, [&](const EpochStats& s) { seen.push_back(s); });
   ASSERT_EQ(seen.size(), 2u);
   EXPECT_EQ(seen[1].epoch, 2);
   EXPECT_EQ(seen[1].epochs, 2);
@@ -276,7 +286,7 @@ TEST_F(TinyTraining, AutoencoderValidationLossFallsAndTheBestFileReproducesIt) {
 TEST_F(TinyTraining, ReconstructorOnFrozenEncodersLearnsAndItsFileReproducesIt) {
   const std::string depth_ae = Autoencoder("depth"), lidar_ae = Autoencoder("lidar");
   DatasetReader reader(*dataset_);
-  EdsTrainer trainer(reader, {true, true, depth_ae, lidar_ae}, TinyEdsConfig(3),
+  EdsTrainer trainer(reader, Inputs(true, true, depth_ae, lidar_ae), TinyEdsConfig(3),
                      TinyAutoencoderConfig(1));
   EXPECT_FALSE(trainer.encoders_trainable());
   EXPECT_TRUE(trainer.warnings().empty());
@@ -302,7 +312,7 @@ TEST_F(TinyTraining, ReconstructorOnFrozenEncodersLearnsAndItsFileReproducesIt) 
             3 * static_cast<int>(reader.Episodes(DatasetSplit::kVal).size()));
 
   const std::string best = (*dir_ / "eds_frozen.h5").string();
-  const EdsTrainResult r = trainer.Train(best, {});
+  const TrainResult r = trainer.Train(best, {});
   ASSERT_EQ(r.epochs.size(), 3u);
   EXPECT_LT(r.best_val_loss, r.initial_val_loss);
   std::unique_ptr<EdsModel> loaded = EdsModel::Load(best);
@@ -338,13 +348,13 @@ TEST_F(TinyTraining, EncodersWithoutAutoencoderTrainFromScratchWithAWarning) {
   // LiDAR only, no file: the encoder trains. With the edge-aware term on.
   EdsTrainConfig edge = TinyEdsConfig(2);
   edge.loss.edge_weight = 0.5;
-  EdsTrainer scratch(reader, {false, true, "", ""}, edge, TinyAutoencoderConfig(1));
+  EdsTrainer scratch(reader, Inputs(false, true, "", ""), edge, TinyAutoencoderConfig(1));
   ASSERT_EQ(scratch.warnings().size(), 1u);
   EXPECT_NE(scratch.warnings()[0].find("lidar"), std::string::npos);
   EXPECT_TRUE(scratch.encoders_trainable());
   const nn::Matrix before = *scratch.model().lidar_encoder()->Parameters()[0].value;
   const std::string best = (*dir_ / "eds_scratch.h5").string();
-  const EdsTrainResult r = scratch.Train(best, {});
+  const TrainResult r = scratch.Train(best, {});
   EXPECT_LT(r.best_val_loss, r.initial_val_loss);
   EXPECT_NE(*scratch.model().lidar_encoder()->Parameters()[0].value, before);
   std::unique_ptr<EdsModel> loaded = EdsModel::Load(best);
@@ -356,7 +366,7 @@ TEST_F(TinyTraining, EncodersWithoutAutoencoderTrainFromScratchWithAWarning) {
   // Depth with its file and finetune_encoders: trainable, no warning.
   EdsTrainConfig finetune = TinyEdsConfig(1);
   finetune.finetune_encoders = true;
-  EdsTrainer tuned(reader, {true, false, depth_ae, ""}, finetune, TinyAutoencoderConfig(1));
+  EdsTrainer tuned(reader, Inputs(true, false, depth_ae, ""), finetune, TinyAutoencoderConfig(1));
   EXPECT_TRUE(tuned.warnings().empty());
   EXPECT_TRUE(tuned.encoders_trainable());
   const nn::Matrix pretrained = *tuned.model().depth_encoder()->Parameters()[0].value;
@@ -370,17 +380,17 @@ TEST_F(TinyTraining, StopFlagEndsTrainingAfterTheCurrentEpochKeepingTheBestFile)
   std::atomic<bool> stop{false};
   AutoencoderTrainer ae(reader, "lidar", TinyAutoencoderConfig(5));
   const std::string ae_file = (*dir_ / "ae_stopped.h5").string();
-  const AutoencoderTrainResult a = ae.Train(
+  const TrainResult a = ae.Train(
       ae_file, [&](const EpochStats& s) { stop.store(s.epoch == 2); }, &stop);
   EXPECT_TRUE(a.interrupted);
   EXPECT_EQ(a.epochs.size(), 2u);
   EXPECT_TRUE(fs::exists(ae_file));
 
   stop.store(true);  // set before the first batch: one (empty) epoch, still validated and saved
-  EdsTrainer eds(reader, {true, false, Autoencoder("depth"), ""}, TinyEdsConfig(4),
+  EdsTrainer eds(reader, Inputs(true, false, Autoencoder("depth"), ""), TinyEdsConfig(4),
                  TinyAutoencoderConfig(1));
   const std::string eds_file = (*dir_ / "eds_stopped.h5").string();
-  const EdsTrainResult e = eds.Train(eds_file, {}, &stop);
+  const TrainResult e = eds.Train(eds_file, {}, &stop);
   EXPECT_TRUE(e.interrupted);
   ASSERT_EQ(e.epochs.size(), 1u);
   EXPECT_EQ(e.epochs[0].val_loss, e.initial_val_loss);  // no update happened
@@ -393,7 +403,8 @@ TEST_F(TinyTraining, MismatchedAutoencoderAndShortSplitsAreRefusedByName) {
   DatasetReader reader(*dataset_);
   // A depth autoencoder passed as the LiDAR's.
   try {
-    EdsTrainer t(reader, {false, true, "", depth_ae}, TinyEdsConfig(1), TinyAutoencoderConfig(1));
+    EdsTrainer t(reader, Inputs(false, true, "", depth_ae), TinyEdsConfig(1),
+                 TinyAutoencoderConfig(1));
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(depth_ae), std::string::npos) << e.what();
@@ -402,7 +413,7 @@ TEST_F(TinyTraining, MismatchedAutoencoderAndShortSplitsAreRefusedByName) {
   EdsTrainConfig long_windows = TinyEdsConfig(1);
   long_windows.seq_len = 13;
   try {
-    EdsTrainer t(reader, {true, false, depth_ae, ""}, long_windows, TinyAutoencoderConfig(1));
+    EdsTrainer t(reader, Inputs(true, false, depth_ae, ""), long_windows, TinyAutoencoderConfig(1));
     FAIL() << "expected an error";
   } catch (const DatasetError& e) {
     EXPECT_NE(std::string(e.what()).find(*dataset_), std::string::npos) << e.what();
@@ -415,7 +426,7 @@ TEST_F(TinyTraining, MismatchedAutoencoderAndShortSplitsAreRefusedByName) {
 TEST_F(TinyTraining, NoisyDepthCopiesChangeTheValidationInputsAndRepeatWithTheSeed) {
   const std::string depth_ae = Autoencoder("depth"), lidar_ae = Autoencoder("lidar");
   DatasetReader reader(*dataset_);
-  EdsTrainInputs inputs{true, true, depth_ae, lidar_ae};
+  EdsTrainInputs inputs = Inputs(true, true, depth_ae, lidar_ae);
   inputs.depth_noise.gaussian_std = 0.05;
   inputs.depth_max_range = 3.0;
   EdsTrainConfig noisy = TinyEdsConfig(2);
@@ -428,8 +439,8 @@ TEST_F(TinyTraining, NoisyDepthCopiesChangeTheValidationInputsAndRepeatWithTheSe
   const double noisy_loss = a.Evaluate(a.model()).loss;
   EXPECT_NE(clean_loss, noisy_loss);
   EXPECT_EQ(noisy_loss, b.Evaluate(b.model()).loss);
-  const EdsTrainResult ra = a.Train((*dir_ / "eds_noisy_a.h5").string(), {});
-  const EdsTrainResult rb = b.Train((*dir_ / "eds_noisy_b.h5").string(), {});
+  const TrainResult ra = a.Train((*dir_ / "eds_noisy_a.h5").string(), {});
+  const TrainResult rb = b.Train((*dir_ / "eds_noisy_b.h5").string(), {});
   ASSERT_EQ(ra.epochs.size(), 2u);
   for (size_t i = 0; i < ra.epochs.size(); ++i) {
     EXPECT_EQ(ra.epochs[i].train_loss, rb.epochs[i].train_loss) << "epoch " << i + 1;
@@ -447,7 +458,7 @@ TEST_F(TinyTraining, NoisyDepthCopiesChangeTheValidationInputsAndRepeatWithTheSe
   EdsTrainConfig finetune = noisy;
   finetune.finetune_encoders = true;
   refused(inputs, finetune, "trained encoders");
-  refused({false, true, "", lidar_ae}, noisy, "no depth modality");
+  refused(Inputs(false, true, "", lidar_ae), noisy, "no depth modality");
   EdsTrainInputs no_range = inputs;
   no_range.depth_max_range = 0.0;
   refused(no_range, noisy, "no max range");

@@ -144,9 +144,8 @@ std::vector<AutoencoderPreview> AutoencoderTrainer::Preview(ConvAutoencoder& aut
   return previews;
 }
 
-AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
-                                                 const EpochCallback& on_epoch,
-                                                 const std::atomic<bool>* stop) {
+TrainResult AutoencoderTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch,
+                                      const std::atomic<bool>* stop) {
   const OptimConfig& o = config_.optim;
   OmpThreads threads(o.threads);
   ConvAutoencoder& ae = *autoencoder_;
@@ -154,9 +153,8 @@ AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
   nn::AdamW optimizer(params, {.lr = o.lr, .weight_decay = o.weight_decay});
   nn::ReduceLrOnPlateau plateau(
       o.lr, {.factor = o.plateau_factor, .patience = o.plateau_patience, .min_lr = o.min_lr});
-  AutoencoderTrainResult result;
+  TrainResult result;
   result.initial_val_loss = Evaluate(ae);
-  result.best_val_loss = std::numeric_limits<double>::infinity();
   std::vector<Eigen::Index> order(train_raw_.cols());
   std::iota(order.begin(), order.end(), 0);
   TrainClock clock;
@@ -189,18 +187,9 @@ AutoencoderTrainResult AutoencoderTrainer::Train(const std::string& best_file,
     }
     stats.train_loss = seen > 0 ? loss_sum / static_cast<double>(seen) : 0.0;
     stats.val_loss = Evaluate(ae);
-    if (stats.val_loss < result.best_val_loss) {
-      result.best_val_loss = stats.val_loss;
-      result.best_epoch = epoch;
-      stats.best = true;
-      SaveAutoencoder(best_file, ae);
-    }
-    optimizer.set_learning_rate(plateau.Step(stats.val_loss));
-    clock.Finish(&stats);
-    result.epochs.push_back(stats);
-    if (on_epoch) on_epoch(stats);
-    if (result.interrupted || (stop != nullptr && stop->load())) {
-      result.interrupted = true;
+    if (FinishEpoch(
+            stats, [&] { SaveAutoencoder(best_file, ae); }, plateau, optimizer, clock, on_epoch,
+            stop, &result)) {
       break;
     }
   }

@@ -19,6 +19,7 @@
 #include "perception/dataset/dataset_reader.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/training/epoch_log.h"
+#include "perception/eds/training/train_clock.h"
 #include "perception/eds/training/training_config.h"
 
 namespace hmloco::eds {
@@ -32,14 +33,6 @@ ModalityConfig AutoencoderModality(const AutoencoderTrainConfig& config, const s
 // Raw frames of `modality` from a read sequence: (raw_dim x length); the LiDAR's optional second
 // channel is range_mask.
 void RawFrames(const ModalityConfig& modality, const SequenceBatch& batch, nn::Matrix* out);
-
-struct AutoencoderTrainResult {
-  double initial_val_loss = 0;  // before the first update
-  double best_val_loss = 0;
-  int best_epoch = 0;
-  std::vector<EpochStats> epochs;
-  bool interrupted = false;  // *stop was set: the last epoch ended early (and was validated)
-};
 
 // One validation frame for a figure, at network resolution, channel 0 in metres (rows x cols).
 struct AutoencoderPreview {
@@ -57,7 +50,7 @@ class AutoencoderTrainer {
   // Trains config.optim.epochs epochs, writing the best autoencoder to best_file; on_epoch (may
   // be empty) gets each epoch's stats after validation. When *stop (may be null) becomes true,
   // the current epoch ends after its batch, is validated and reported, and training ends.
-  AutoencoderTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
+  TrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
                                const std::atomic<bool>* stop = nullptr);
 
   // Mean MSE of `autoencoder` over the validation frames (their fixed corruption).

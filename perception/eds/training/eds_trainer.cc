@@ -260,14 +260,15 @@ EdsValMetrics EdsTrainer::Evaluate(EdsModel& model) {
   return m;
 }
 
-EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch,
-                                 const std::atomic<bool>* stop, Communicator* comm_or_null) {
+TrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback& on_epoch,
+                              const std::atomic<bool>* stop, Communicator* comm_or_null) {
   const OptimConfig& o = config_.optim;
   Communicator& comm = comm_or_null ? *comm_or_null : SingleProcessCommunicator();
   if (o.batch_size % comm.size() != 0) {
-    throw ConfigError("eds.batch_size",
-                      std::to_string(o.batch_size) + " sequences do not split evenly over " +
-                          std::to_string(comm.size()) + " ranks: give a multiple of the rank count");
+    throw ConfigError("eds.batch_size", std::to_string(o.batch_size) +
+                                            " sequences do not split evenly over " +
+                                            std::to_string(comm.size()) +
+                                            " ranks: give a multiple of the rank count");
   }
   OmpThreads threads(o.threads);
   EdsModel& model = *model_;
@@ -285,9 +286,8 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
   const int64_t samples = config_.samples_per_epoch > 0 ? config_.samples_per_epoch : train_.frames;
   const int64_t windows_per_epoch = std::max<int64_t>(1, samples / config_.seq_len);
 
-  EdsTrainResult result;
+  TrainResult result;
   result.initial_val_loss = Evaluate(model).loss;
-  result.best_val_loss = std::numeric_limits<double>::infinity();
   std::vector<SequenceWindow> batch;
   TrainClock clock;
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
@@ -301,8 +301,8 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
         break;
       }
       // This rank's share of the job's batch (the last, partial batch too: equal on every rank).
-      const int bc = static_cast<int>(
-          std::min<int64_t>(o.batch_size, windows_per_epoch - w0) / comm.size());
+      const int bc =
+          static_cast<int>(std::min<int64_t>(o.batch_size, windows_per_epoch - w0) / comm.size());
       if (bc == 0) break;
       batch.resize(bc);
       for (SequenceWindow& w : batch) w = sampler.Next();
@@ -329,20 +329,10 @@ EdsTrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallba
     stats.val_loss = val.loss;
     stats.val_mae = val.mae;
     stats.val_rmse = val.rmse;
-    if (stats.val_loss < result.best_val_loss) {
-      result.best_val_loss = stats.val_loss;
-      result.best_epoch = epoch;
-      stats.best = true;
+    const auto save_best = [&] {
       if (comm.is_root()) model.Save(best_file);
-    }
-    optimizer.set_learning_rate(plateau.Step(stats.val_loss));
-    clock.Finish(&stats);
-    result.epochs.push_back(stats);
-    if (on_epoch) on_epoch(stats);
-    if (result.interrupted || (stop != nullptr && stop->load())) {
-      result.interrupted = true;
-      break;
-    }
+    };
+    if (FinishEpoch(stats, save_best, plateau, optimizer, clock, on_epoch, stop, &result)) break;
   }
   return result;
 }

@@ -37,6 +37,7 @@
 #include "policy/communicator.h"
 #include "perception/eds/eds_model.h"
 #include "perception/eds/training/epoch_log.h"
+#include "perception/eds/training/train_clock.h"
 #include "perception/eds/training/training_config.h"
 
 namespace hmloco::eds {
@@ -50,14 +51,6 @@ struct EdsTrainInputs {
   // caller takes them from the dataset's sensors_config).
   DepthNoiseConfig depth_noise;
   double depth_max_range = 0.0;  // m (sensors.depth.max_range)
-};
-
-struct EdsTrainResult {
-  double initial_val_loss = 0;  // before the first update
-  double best_val_loss = 0;
-  int best_epoch = 0;
-  std::vector<EpochStats> epochs;
-  bool interrupted = false;  // *stop was set: the last epoch ended early (and was validated)
 };
 
 struct EdsValMetrics {
@@ -81,7 +74,7 @@ class EdsTrainer {
   // As AutoencoderTrainer::Train: the best model by validation loss to best_file, on_epoch after
   // each validation, *stop (may be null) ends training after the current batch's epoch (on any
   // rank: the ranks stop together). `comm` (null: one process) makes it one rank of a job.
-  EdsTrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
+  TrainResult Train(const std::string& best_file, const EpochCallback& on_epoch,
                        const std::atomic<bool>* stop = nullptr, Communicator* comm = nullptr);
   // The validation windows (non-overlapping seq_len windows from each episode's start) through
   // `model`, e.g. a model loaded from the best file.
