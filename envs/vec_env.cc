@@ -1,13 +1,13 @@
 #include "envs/vec_env.h"
 
-#include "envs/model_checksum.h"
-#include "envs/sphere_heightfield_collision.h"
-
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
 #include <iterator>
+
+#include "envs/model_checksum.h"
+#include "envs/sphere_heightfield_collision.h"
 
 namespace hmloco {
 namespace {
@@ -63,27 +63,29 @@ VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   pd_ = std::make_unique<PdController>(model_.get(), config.robot);
   updater_ =
       std::make_unique<RobotStateUpdater>(model_.get(), config.robot, config.terminations, *pd_);
-  RewardSetup reward_setup{pd_->joint_names(), pd_->default_pos(), pd_->torque_limit()};
+  RewardSetup reward_setup{pd_->joint_names(), pd_->default_pos(), pd_->torque_limit(),
+                           terrain_.get()};
   rewards_ = std::make_unique<RewardManager>(config.rewards, reward_setup);
   commands_ = std::make_unique<CommandSampler>(config.commands);
   curriculum_ = std::make_unique<TerrainCurriculum>(*terrain_, config.terrain, n, first_env_index);
 
   spec_.heightmap_grid = HeightmapGrid::FromConfig(config.heightmap);
   const int num_points = spec_.heightmap_grid.num_points();
-  const bool policy_heightmap = config.heightmap.enabled && GroupUses(config.policy_obs, "heightmap");
-  policy_group_ = std::make_unique<ObservationGroup>("observations.policy", config.policy_obs,
-                                                     pd_->num_joints(), num_points,
-                                                     !config.heightmap.enabled);
-  critic_group_ = std::make_unique<ObservationGroup>("observations.critic", config.critic_obs,
-                                                     pd_->num_joints(), num_points,
-                                                     !config.heightmap.enabled);
+  const bool policy_heightmap =
+      config.heightmap.enabled && GroupUses(config.policy_obs, "heightmap");
+  policy_group_ =
+      std::make_unique<ObservationGroup>("observations.policy", config.policy_obs,
+                                         pd_->num_joints(), num_points, !config.heightmap.enabled);
+  critic_group_ =
+      std::make_unique<ObservationGroup>("observations.critic", config.critic_obs,
+                                         pd_->num_joints(), num_points, !config.heightmap.enabled);
   if (GroupUses(config.critic_obs, "heightmap") && !policy_heightmap) {
     throw ConfigError("observations.critic.terms",
                       "'heightmap' (the policy's source) needs heightmap.enabled and a policy "
                       "heightmap term; use 'heightmap_gt' for the critic");
   }
-  need_ground_truth_ = GroupUses(config.policy_obs, "heightmap_gt") ||
-                       GroupUses(config.critic_obs, "heightmap_gt");
+  need_ground_truth_ =
+      GroupUses(config.policy_obs, "heightmap_gt") || GroupUses(config.critic_obs, "heightmap_gt");
 
   // Allocate.
   data_owned_.reserve(n);
@@ -95,7 +97,8 @@ VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   slots_.resize(n);
   for (int i = 0; i < n; ++i) {
     updater_->Allocate(&states_[i]);
-    slots_[i].rng.Seed(static_cast<uint64_t>(config.seed) + static_cast<uint64_t>(first_env_index + i));
+    slots_[i].rng.Seed(static_cast<uint64_t>(config.seed) +
+                       static_cast<uint64_t>(first_env_index + i));
     slots_[i].ended_term_sums.setZero(rewards_->num_terms());
   }
   rewards_->Allocate(n);
@@ -104,9 +107,16 @@ VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   targets_.setZero(pd_->num_joints(), n);
   heightmap_.setZero(num_points, n);
   heightmap_gt_ = &heightmap_;
-  heightmap_context_ = {model_.get(), &data_, &states_, terrain_.get(), &spec_.heightmap_grid,
-                        &config_.heightmap, n, static_cast<unsigned>(config.seed + first_env_index),
-                        config.sim.dt * config.sim.decimation, threads_};
+  heightmap_context_ = {model_.get(),
+                        &data_,
+                        &states_,
+                        terrain_.get(),
+                        &spec_.heightmap_grid,
+                        &config_.heightmap,
+                        n,
+                        static_cast<unsigned>(config.seed + first_env_index),
+                        config.sim.dt * config.sim.decimation,
+                        threads_};
   if (policy_heightmap) {
     heightmap_source_ = MakeHeightmapSource(config.heightmap.source, heightmap_context_);
     heightmap_source_->Allocate(heightmap_context_);
@@ -122,7 +132,8 @@ VecEnv::VecEnv(const EnvConfig& config, int first_env_index) : config_(config) {
   time_outs_.setZero(n);
   terminations_ = TerminationTerms(config.terminations);
 
-  for (const std::string& name : rewards_->names()) episode_stats_.names.push_back("reward/" + name);
+  for (const std::string& name : rewards_->names())
+    episode_stats_.names.push_back("reward/" + name);
   episode_stats_.names.push_back(kLinVelErrorStat);
   episode_stats_.names.push_back(kAngVelErrorStat);
   for (const TerminationTerm& t : terminations_) episode_stats_.names.push_back("end/" + t.name);
@@ -205,8 +216,8 @@ void VecEnv::ResetEnv(int env) {
     center = terrain_->TileCenter(curriculum_->level(env), curriculum_->column(env));
   }
   const double spread = 0.25 * std::min(config_.terrain.platform, 2.0);
-  const Eigen::Vector2d xy =
-      center + Eigen::Vector2d(slot.rng.Uniform(-spread, spread), slot.rng.Uniform(-spread, spread));
+  const Eigen::Vector2d xy = center + Eigen::Vector2d(slot.rng.Uniform(-spread, spread),
+                                                      slot.rng.Uniform(-spread, spread));
   const double yaw = slot.rng.Uniform(-M_PI, M_PI);
   mjtNum* q = d->qpos + updater_->root_qpos_adr();
   q[0] = xy.x();
@@ -320,8 +331,7 @@ void VecEnv::StepEnv(int env, const float* action) {
     slot.ended_ang_err = slot.ang_err_sum / s.episode_step;
     slot.ended_term_sums = rewards_->episode_sums().col(env);
     const double distance = (s.base_pos_w.head<2>() - slot.spawn_xy).norm();
-    curriculum_->Update(env, distance, std::hypot(c.vx, c.vy), config_.episode_length_s,
-                        &slot.rng);
+    curriculum_->Update(env, distance, std::hypot(c.vx, c.vy), config_.episode_length_s, &slot.rng);
     ResetEnv(env);
   } else {
     slot.reset_observation = false;

@@ -12,6 +12,7 @@
 #include "envs/env_config.h"
 #include "envs/rewards/reward_term.h"
 #include "envs/robot_state.h"
+#include "envs/terrain/terrain_map.h"
 
 namespace hmloco {
 namespace {
@@ -441,6 +442,74 @@ TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerr
   EXPECT_NEAR(term->Compute(s), 0.05 * 0.05 + 0.06 * 0.06, 1e-12);
   s.command.vx = 0.0;  // standing: no gait asked for
   EXPECT_EQ(term->Compute(s), 0.0);
+}
+
+TEST(RewardTerms, FeetSwingHeightWithARadiusMeasuresFromTheHighestTerrainNearTheFoot) {
+  // One tile of 15 cm stairs; find a riser along +x or -x through the tile centre.
+  TerrainConfig tc;
+  tc.types = {"stairs_up"};
+  tc.num_levels = 1;
+  tc.tile_size = 4.0;
+  tc.border = 0.5;
+  tc.platform = 1.0;
+  tc.step_min = tc.step_max = 0.15;
+  const TerrainMap map(tc);
+  const Eigen::Vector2d centre = map.TileCenter(0, 0);
+  double edge_x = 0.0, dir = 0.0, low = 0.0, high = 0.0;
+  for (double dx = 0.0; dx < 1.8 && dir == 0.0; dx += 0.01) {
+    for (const double d : {1.0, -1.0}) {
+      const double x = centre.x() + d * dx, y = centre.y();
+      // The heightfield ramps a riser over one 5 cm cell: x is on the lower tread, within a
+      // cell of the riser's foot, and x + 6 cm on the upper tread.
+      const double a = map.Height(x, y), b = map.Height(x + 0.06 * d, y);
+      if (b - a > 0.14) {
+        edge_x = x, dir = d, low = a, high = b;
+        break;
+      }
+    }
+  }
+  ASSERT_NE(dir, 0.0) << "no 15 cm riser found";
+
+  RewardSetup setup = G1Setup();
+  setup.terrain = &map;
+  RewardTermConfig config;
+  config.name = "feet_swing_height";
+  config.weight = 1.0;
+  config.params = {{"target", 0.1}, {"reference_radius", 0.15}};
+  const auto near = RewardRegistry().at("feet_swing_height")(config, setup);
+  config.params = {{"target", 0.1}};
+  const auto under = RewardRegistry().at("feet_swing_height")(config, setup);
+
+  RobotState s = MakeState();
+  s.command.vx = 0.5;
+  s.feet[0].in_contact = true;
+  s.feet[1].in_contact = false;
+  // The swing foot 4-9 cm before the riser, 10 cm above the lower tread: on target against the
+  // floor under it, 5 cm under the edge it is about to meet against the terrain nearby.
+  s.feet[1].pos_w = {edge_x - 0.04 * dir, centre.y(), low + 0.10};
+  s.feet[1].height = 0.10;
+  EXPECT_NEAR(under->Compute(s), 0.0, 1e-12);
+  EXPECT_NEAR(near->Compute(s), std::pow(low + 0.10 - high - 0.10, 2), 1e-9);
+  // 10 cm above the upper tread: on target for the radius term.
+  s.feet[1].pos_w.z() = high + 0.10;
+  EXPECT_NEAR(near->Compute(s), 0.0, 1e-9);
+  // On flat ground the two measures agree.
+  TerrainConfig flat_tc = tc;
+  flat_tc.types = {"flat"};
+  const TerrainMap flat(flat_tc);
+  setup.terrain = &flat;
+  config.params = {{"target", 0.1}, {"reference_radius", 0.15}};
+  const auto near_flat = RewardRegistry().at("feet_swing_height")(config, setup);
+  s.feet[1].pos_w = {centre.x(), centre.y(), flat.Height(centre.x(), centre.y()) + 0.07};
+  s.feet[1].height = 0.07;
+  EXPECT_NEAR(near_flat->Compute(s), under->Compute(s), 1e-9);
+  EXPECT_NEAR(near_flat->Compute(s), 0.03 * 0.03, 1e-9);
+
+  // A radius needs the terrain.
+  EXPECT_EQ(BuildErrorPath("feet_swing_height", {{"reference_radius", 0.1}}),
+            "rewards.feet_swing_height.reference_radius");
+  EXPECT_EQ(BuildErrorPath("feet_swing_height", {{"reference_radius", -0.1}}),
+            "rewards.feet_swing_height.reference_radius");
 }
 
 TEST(RewardTerms, FeetGaitCountsFeetWhoseContactMatchesTheClock) {
