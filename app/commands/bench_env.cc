@@ -3,6 +3,7 @@
 // falling robots) so that the shared host's changing core share hits both alike. With
 // --baseline-source NAME a second env, the same config with heightmap.source NAME, runs full-step
 // rounds in the same alternation: e.g. the eds source's step against the ground truth's.
+#include <mujoco/mujoco.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -56,6 +57,10 @@ void RunBenchEnv(const BenchEnvOptions& o) {
   }
 
   double physics_s = 0, full_s = 0, other_s = 0, baseline_s = 0;
+  struct {
+    double contacts = 0, rows = 0, iterations = 0;
+    long samples = 0;
+  } solver;  // sums over the physics rounds' control steps and envs
   long physics_steps = 0, full_steps = 0, other_steps = 0, baseline_steps = 0;
   if (baseline) baseline->Step(pool[0]);  // warm-up
   env->Reset();
@@ -70,9 +75,21 @@ void RunBenchEnv(const BenchEnvOptions& o) {
     full_steps += static_cast<long>(o.round_steps) * n;
 
     env->Reset();
-    t0 = Clock::now();
-    for (int s = 0; s < o.round_steps; ++s) env->StepPhysicsOnly(pool[s % pool.size()]);
-    physics_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    double round_s = 0;
+    for (int s = 0; s < o.round_steps; ++s) {
+      t0 = Clock::now();
+      env->StepPhysicsOnly(pool[s % pool.size()]);
+      round_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      // What the solver faced in each env's last mj_step (outside the timed part).
+      for (int i = 0; i < n; ++i) {
+        const mjData* d = env->data(i);
+        solver.contacts += d->ncon;
+        solver.rows += d->nefc;
+        solver.iterations += d->solver_iter;
+      }
+      solver.samples += n;
+    }
+    physics_s += round_s;
     physics_steps += static_cast<long>(o.round_steps) * n;
 
     if (baseline) {
@@ -109,9 +126,15 @@ void RunBenchEnv(const BenchEnvOptions& o) {
       {"threads", env->threads()},
       {"seconds", o.seconds},
       {"terrain", config.env.terrain.mode},
-      {"heightmap_points", env->spec().heightmap_enabled ? env->spec().heightmap_grid.num_points() : 0},
+      {"heightmap_points",
+       env->spec().heightmap_enabled ? env->spec().heightmap_grid.num_points() : 0},
       {"us_per_mj_step_per_thread",
        1e6 * physics_s * env->threads() / (physics_steps * env->spec().decimation)},
+      // The physics' load (why a heightfield step costs more than a plane's): per env and
+      // control step, at its last mj_step, under the random actions' mix of walking and falling.
+      {"contacts_per_env", solver.contacts / solver.samples},
+      {"constraint_rows_per_env", solver.rows / solver.samples},
+      {"solver_iterations_per_mj_step", solver.iterations / solver.samples},
       {"split",
        {{"physics", share(t.physics)},
         {"state_and_terminations", share(t.state)},
@@ -140,27 +163,35 @@ void RunBenchEnv(const BenchEnvOptions& o) {
   if (o.json) {
     std::cout << result.dump(2) << std::endl;
   } else {
-    spdlog::info("physics only: {:.0f} env steps/s; full env: {:.0f} env steps/s; ratio {:.3f} "
-                 "({} envs, {} threads)",
-                 physics_rate, env_rate, env_rate / physics_rate, n, env->threads());
-    spdlog::info("full step split: physics {:.1f}%, state {:.1f}%, rewards {:.1f}%, resets "
-                 "{:.1f}%, heightmap {:.1f}%, observations {:.1f}%",
-                 100 * share(t.physics), 100 * share(t.state), 100 * share(t.rewards),
-                 100 * share(t.resets), 100 * t.heightmap / t.total,
-                 100 * t.observations / t.total);
+    spdlog::info(
+        "physics only: {:.0f} env steps/s; full env: {:.0f} env steps/s; ratio {:.3f} "
+        "({} envs, {} threads)",
+        physics_rate, env_rate, env_rate / physics_rate, n, env->threads());
+    spdlog::info(
+        "physics load per env: {:.1f} contacts, {:.1f} constraint rows, {:.1f} solver "
+        "iterations per mj_step",
+        result["contacts_per_env"].get<double>(), result["constraint_rows_per_env"].get<double>(),
+        result["solver_iterations_per_mj_step"].get<double>());
+    spdlog::info(
+        "full step split: physics {:.1f}%, state {:.1f}%, rewards {:.1f}%, resets "
+        "{:.1f}%, heightmap {:.1f}%, observations {:.1f}%",
+        100 * share(t.physics), 100 * share(t.state), 100 * share(t.rewards), 100 * share(t.resets),
+        100 * t.heightmap / t.total, 100 * t.observations / t.total);
     if (baseline) {
-      spdlog::info("heightmap source {}: {:.0f} env steps/s, source {} (baseline): {:.0f}; an "
-                   "env step costs {:.2f}x the baseline's",
-                   config.env.heightmap.source, env_rate, o.baseline_source,
-                   result["baseline_env_steps_per_s"].get<double>(),
-                   result["step_cost_over_baseline"].get<double>());
+      spdlog::info(
+          "heightmap source {}: {:.0f} env steps/s, source {} (baseline): {:.0f}; an "
+          "env step costs {:.2f}x the baseline's",
+          config.env.heightmap.source, env_rate, o.baseline_source,
+          result["baseline_env_steps_per_s"].get<double>(),
+          result["step_cost_over_baseline"].get<double>());
     }
     if (o.analytic_ab) {
-      spdlog::info("physics only, sphere-heightfield contacts: MuJoCo's {:.0f}, analytic {:.0f} "
-                   "env steps/s (x{:.2f})",
-                   result["physics_only_mujoco_sphere_hfield_steps_per_s"].get<double>(),
-                   result["physics_only_analytic_sphere_hfield_steps_per_s"].get<double>(),
-                   result["analytic_over_mujoco"].get<double>());
+      spdlog::info(
+          "physics only, sphere-heightfield contacts: MuJoCo's {:.0f}, analytic {:.0f} "
+          "env steps/s (x{:.2f})",
+          result["physics_only_mujoco_sphere_hfield_steps_per_s"].get<double>(),
+          result["physics_only_analytic_sphere_hfield_steps_per_s"].get<double>(),
+          result["analytic_over_mujoco"].get<double>());
     }
   }
 }
@@ -176,7 +207,9 @@ void AddBenchEnvCommand(CLI::App& bench) {
   cmd->add_option("--envs", o->envs, "number of envs")
       ->capture_default_str()
       ->check(InRange(1, 65536));
-  cmd->add_option("--seconds", o->seconds, "measuring time")->capture_default_str()->check(Positive());
+  cmd->add_option("--seconds", o->seconds, "measuring time")
+      ->capture_default_str()
+      ->check(Positive());
   cmd->add_option("--round-steps", o->round_steps, "steps per alternating round")
       ->capture_default_str()
       ->check(InRange(1, 1e9));

@@ -28,6 +28,10 @@ TEST(BenchEnv, EdsSourceStepIsTimedAgainstTheGroundTruthInTheSameRun) {
   EXPECT_NEAR(j.at("step_cost_over_baseline").get<double>(),
               j.at("baseline_env_steps_per_s").get<double>() / j.at("env_steps_per_s").get<double>(),
               1e-9);
+  // The solver's load: a robot standing on its feet has contacts, each at least one row.
+  EXPECT_GT(j.at("contacts_per_env").get<double>(), 0.0);
+  EXPECT_GE(j.at("constraint_rows_per_env").get<double>(), j.at("contacts_per_env").get<double>());
+  EXPECT_GE(j.at("solver_iterations_per_mj_step").get<double>(), 1.0);
 }
 
 }  // namespace
