@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # The closed-loop results of docs/results.md (issue 12) at a scale that fits the 2-core machine:
 # two perception datasets (the scripted walk with per-episode base-height and pitch jitter, and
-# one recorded with the terrain walker itself), one pair of autoencoders (on the walk), three
+# one recorded with the terrain walker itself), one pair of autoencoders (on the walk), four
 # reconstructors (on the walk; on the policy's data; on the policy's data with 4 noisy depth
-# copies), eval-eds of each on both test splits, and the terrain suite of POLICY with every
-# heightmap source: ground truth, the paper's 2 cm noise, each EDS (clean depth), and the
-# policy-data EDSs fed noisy depth. Every step is an ordinary hmloco subcommand.
+# copies; on the policy's data with the edge-aware loss), eval-eds of each on both test splits,
+# and the terrain suite of POLICY with every heightmap source: ground truth, the paper's 2 cm
+# noise, each EDS (clean depth), and the policy-data EDSs fed noisy depth. Every step is an
+# ordinary hmloco subcommand.
 #
 #   scripts/closed_loop_results.sh [POLICY] [OUT_DIR] [EPISODES]
 #       (defaults assets/policies/terrain_walk.h5, runs/closed-loop, 20)
 #   SUITES_ONLY=1 scripts/closed_loop_results.sh POLICY OUT      another policy on the same EDSs
-#   SUITES="gt eds-policy" ...       only these suites (default: all six below)
+#   SUITES="gt eds-policy" ...       only these suites (default: all seven below)
 #
 # Prints the closed-loop table (scripts/closed_loop_table.py). Steps whose output exists are
 # skipped, so an interrupted run continues where it stopped.
@@ -40,16 +41,17 @@ if [ -z "${SUITES_ONLY:-}" ]; then
       --modalities depth,lidar --depth-ae "$OUT/ae-depth/autoencoder_depth.h5" \
       --lidar-ae "$OUT/ae-lidar/autoencoder_lidar.h5" --out "$OUT/eds-$name" "$@"
     for d in walk policy; do
-      "$HMLOCO" eval-eds --model "$OUT/eds-$name/eds_model.h5" --dataset "$OUT/dataset_$d.h5" \
+      [ -s "$OUT/eval-eds-$name-on-$d.json" ] || "$HMLOCO" eval-eds --model "$OUT/eds-$name/eds_model.h5" --dataset "$OUT/dataset_$d.h5" \
         --split test --out "$OUT/eds-$name/eval-on-$d" --json > "$OUT/eval-eds-$name-on-$d.json"
     done
   }
   train walk walk
   train policy policy
   train policy-noisy policy --set eds.depth_noise_copies=4
+  train policy-edge policy --set eds.loss.edge_weight=0.05
 fi
 
-SUITES=${SUITES:-gt noisy2cm eds-walk eds-policy eds-policy-noisydepth eds-policy-noisy-noisydepth}
+SUITES=${SUITES:-gt noisy2cm eds-walk eds-policy eds-policy-edge eds-policy-noisydepth eds-policy-noisy-noisydepth}
 suite() {  # name [--set ...]
   local name=$1
   shift
@@ -64,13 +66,15 @@ suite noisy2cm --set heightmap.source=noisy --set heightmap.noise.std=0.02 \
   --set heightmap.noise.offset_std=0
 suite eds-walk "${eds[@]}" --set heightmap.eds_model="$OUT/eds-walk/eds_model.h5"
 suite eds-policy "${eds[@]}" --set heightmap.eds_model="$OUT/eds-policy/eds_model.h5"
+suite eds-policy-edge "${eds[@]}" --set heightmap.eds_model="$OUT/eds-policy-edge/eds_model.h5"
 for m in policy policy-noisy; do
   suite "eds-$m-noisydepth" "${eds[@]}" --set heightmap.eds_model="$OUT/eds-$m/eds_model.h5" \
     --set sensors.depth_noise.closed_loop=true
 done
 declare -A label=([gt]="ground truth" [noisy2cm]="noisy 2 cm" [eds-walk]="EDS (walk data)"
   [eds-policy]="EDS (policy data)" [eds-policy-noisydepth]="EDS (policy data), noisy depth"
-  [eds-policy-noisy-noisydepth]="EDS (policy data, noisy copies), noisy depth")
+  [eds-policy-noisy-noisydepth]="EDS (policy data, noisy copies), noisy depth"
+  [eds-policy-edge]="EDS (policy data, edge-aware loss)")
 rows=()
 for name in $SUITES; do rows+=("$TAG / ${label[$name]}=$OUT/$TAG-$name"); done
 scripts/closed_loop_table.py "${rows[@]}"
