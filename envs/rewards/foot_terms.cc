@@ -1,8 +1,6 @@
 // Gait terms over the two feet (0 = left, 1 = right).
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <vector>
 
 #include "envs/rewards/lambda_term.h"
 #include "envs/rewards/reward_term_factories.h"
@@ -70,41 +68,37 @@ std::unique_ptr<RewardTerm> MakeFeetSlide(const RewardTermConfig& c, const Rewar
 
 // Unitree rl_gym's feet_swing_height, over the terrain: sum over feet in the air of
 // (height - target)^2, 0 for standing commands. height = the foot body's origin above the terrain
-// directly under it (reference_radius 0), or above the highest terrain within reference_radius of
-// it (the centre and 8 points on each of two rings, at half the radius and at the radius). Why the
-// radius: the G1's toe reaches 12 cm ahead of the foot origin, so measured against the floor
-// directly under the origin a swing towards a 15 cm riser is asked to stay below the riser's edge
-// until the origin has passed it (the toe hits the riser); measured against the highest terrain
-// nearby it is asked to clear the edge as it comes near.
+// directly under it (lookahead 0), or above the highest terrain from there to `lookahead` m ahead
+// along the foot's horizontal velocity (sampled every lookahead / 4). Why: the G1's toe reaches
+// 12 cm ahead of the foot origin, so measured against the floor directly under the origin a swing
+// towards a 15 cm riser is asked to stay below the riser's edge until the origin has passed it
+// (the toe meets the riser); measured against what lies ahead it is asked to clear the edge as it
+// comes near. Ahead only: a foot stepping down is not held up by the step it leaves behind.
 std::unique_ptr<RewardTerm> MakeFeetSwingHeight(const RewardTermConfig& c, const RewardSetup& s) {
   TermParams p(c);
   const double target = p.PositiveNumber("target", 0.12);
   const double command_threshold = p.NonNegativeNumber("command_threshold", 0.1);
-  const double radius = p.NonNegativeNumber("reference_radius", 0.0);
+  const double lookahead = p.NonNegativeNumber("lookahead", 0.0);
   p.CheckNoUnknown();
-  if (radius > 0.0 && s.terrain == nullptr) {
-    throw ConfigError("rewards." + c.name + ".reference_radius", "needs the env's terrain");
+  if (lookahead > 0.0 && s.terrain == nullptr) {
+    throw ConfigError("rewards." + c.name + ".lookahead", "needs the env's terrain");
   }
-  std::vector<Eigen::Vector2d> offsets = {Eigen::Vector2d::Zero()};  // (17) or the centre only
-  if (radius > 0.0) {
-    for (const double r : {0.5 * radius, radius}) {
-      for (int k = 0; k < 8; ++k) {
-        const double a = k * M_PI / 4.0;
-        offsets.emplace_back(r * std::cos(a), r * std::sin(a));
-      }
-    }
-  }
-  const TerrainMap* terrain = s.terrain;
-  return MakeLambdaTerm([target, command_threshold, terrain, offsets](const RobotState& s) {
+  const TerrainMap* terrain = lookahead > 0.0 ? s.terrain : nullptr;
+  constexpr double kMinSpeed = 0.05;  // m/s: below it the foot has no direction to look along
+  return MakeLambdaTerm([target, command_threshold, terrain, lookahead](const RobotState& s) {
     if (IsStandingCommand(s.command, command_threshold)) return 0.0;
     double sum = 0.0;
     for (const FootState& f : s.feet) {
       if (f.in_contact) continue;
       double height = f.height;
-      if (terrain != nullptr && offsets.size() > 1) {
-        double ground = -std::numeric_limits<double>::infinity();
-        for (const Eigen::Vector2d& o : offsets) {
-          ground = std::max(ground, terrain->Height(f.pos_w.x() + o.x(), f.pos_w.y() + o.y()));
+      const Eigen::Vector2d vel = f.vel_w.head<2>();
+      const double speed = vel.norm();
+      if (terrain != nullptr && speed > kMinSpeed) {
+        const Eigen::Vector2d step = (lookahead / 4.0 / speed) * vel;
+        double ground = f.pos_w.z() - f.height;  // the terrain under the foot
+        for (int k = 1; k <= 4; ++k) {
+          const Eigen::Vector2d q = f.pos_w.head<2>() + k * step;
+          ground = std::max(ground, terrain->Height(q.x(), q.y()));
         }
         height = f.pos_w.z() - ground;
       }

@@ -444,7 +444,7 @@ TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerr
   EXPECT_EQ(term->Compute(s), 0.0);
 }
 
-TEST(RewardTerms, FeetSwingHeightWithARadiusMeasuresFromTheHighestTerrainNearTheFoot) {
+TEST(RewardTerms, FeetSwingHeightWithLookaheadMeasuresFromTheHighestTerrainAhead) {
   // One tile of 15 cm stairs; find a riser along +x or -x through the tile centre.
   TerrainConfig tc;
   tc.types = {"stairs_up"};
@@ -475,8 +475,8 @@ TEST(RewardTerms, FeetSwingHeightWithARadiusMeasuresFromTheHighestTerrainNearThe
   RewardTermConfig config;
   config.name = "feet_swing_height";
   config.weight = 1.0;
-  config.params = {{"target", 0.1}, {"reference_radius", 0.15}};
-  const auto near = RewardRegistry().at("feet_swing_height")(config, setup);
+  config.params = {{"target", 0.1}, {"lookahead", 0.15}};
+  const auto ahead = RewardRegistry().at("feet_swing_height")(config, setup);
   config.params = {{"target", 0.1}};
   const auto under = RewardRegistry().at("feet_swing_height")(config, setup);
 
@@ -484,32 +484,32 @@ TEST(RewardTerms, FeetSwingHeightWithARadiusMeasuresFromTheHighestTerrainNearThe
   s.command.vx = 0.5;
   s.feet[0].in_contact = true;
   s.feet[1].in_contact = false;
-  // The swing foot 4-9 cm before the riser, 10 cm above the lower tread: on target against the
-  // floor under it, 5 cm under the edge it is about to meet against the terrain nearby.
+  // The swing foot 4-9 cm before the riser, 10 cm above the lower tread, moving towards it: on
+  // target against the floor under it, 5 cm under the edge it is about to meet against what lies
+  // ahead.
   s.feet[1].pos_w = {edge_x - 0.04 * dir, centre.y(), low + 0.10};
   s.feet[1].height = 0.10;
+  s.feet[1].vel_w = {dir * 1.0, 0.0, 0.0};
   EXPECT_NEAR(under->Compute(s), 0.0, 1e-12);
-  EXPECT_NEAR(near->Compute(s), std::pow(low + 0.10 - high - 0.10, 2), 1e-9);
-  // 10 cm above the upper tread: on target for the radius term.
+  EXPECT_NEAR(ahead->Compute(s), std::pow(low + 0.10 - high - 0.10, 2), 1e-9);
+  // 10 cm above the upper tread: on target.
   s.feet[1].pos_w.z() = high + 0.10;
-  EXPECT_NEAR(near->Compute(s), 0.0, 1e-9);
-  // On flat ground the two measures agree.
-  TerrainConfig flat_tc = tc;
-  flat_tc.types = {"flat"};
-  const TerrainMap flat(flat_tc);
-  setup.terrain = &flat;
-  config.params = {{"target", 0.1}, {"reference_radius", 0.15}};
-  const auto near_flat = RewardRegistry().at("feet_swing_height")(config, setup);
-  s.feet[1].pos_w = {centre.x(), centre.y(), flat.Height(centre.x(), centre.y()) + 0.07};
-  s.feet[1].height = 0.07;
-  EXPECT_NEAR(near_flat->Compute(s), under->Compute(s), 1e-9);
-  EXPECT_NEAR(near_flat->Compute(s), 0.03 * 0.03, 1e-9);
+  s.feet[1].height = high + 0.10 - low;
+  EXPECT_NEAR(ahead->Compute(s), 0.0, 1e-9);
+  // Moving away from the riser (stepping down it): only the terrain under and ahead counts.
+  s.feet[1].pos_w.z() = low + 0.10;
+  s.feet[1].height = 0.10;
+  s.feet[1].vel_w = {-dir * 1.0, 0.0, 0.0};
+  EXPECT_NEAR(ahead->Compute(s), 0.0, 1e-9);
+  // A foot with no horizontal speed has no ahead: the floor under it.
+  s.feet[1].vel_w = {0.0, 0.0, 0.3};
+  EXPECT_NEAR(ahead->Compute(s), 0.0, 1e-9);
 
-  // A radius needs the terrain.
-  EXPECT_EQ(BuildErrorPath("feet_swing_height", {{"reference_radius", 0.1}}),
-            "rewards.feet_swing_height.reference_radius");
-  EXPECT_EQ(BuildErrorPath("feet_swing_height", {{"reference_radius", -0.1}}),
-            "rewards.feet_swing_height.reference_radius");
+  // A lookahead needs the terrain, and is a distance.
+  EXPECT_EQ(BuildErrorPath("feet_swing_height", {{"lookahead", 0.1}}),
+            "rewards.feet_swing_height.lookahead");
+  EXPECT_EQ(BuildErrorPath("feet_swing_height", {{"lookahead", -0.1}}),
+            "rewards.feet_swing_height.lookahead");
 }
 
 TEST(RewardTerms, FeetGaitCountsFeetWhoseContactMatchesTheClock) {
