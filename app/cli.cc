@@ -61,6 +61,10 @@ namespace {
 
 int RunCommands(int argc, char** argv) {
   SetCommandLine(argc, argv);
+  // Errors before any run directory exists go to stderr too. Once per process: a caller that
+  // installed its own logger (a test's ring buffer) keeps it for later commands.
+  static const bool console_installed = (InstallConsoleLogger(), true);
+  (void)console_installed;
   // The networks' GEMMs run on one thread: Eigen's OpenMP-threaded GEMM contends with the env's
   // OpenMP workers on a shared host (a PPO update measured 15x slower with 2 Eigen threads).
   Eigen::setNbThreads(1);

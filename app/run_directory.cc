@@ -129,7 +129,9 @@ void RunDirectory::RemoveRunFiles() const {
 }
 
 void InstallConsoleLogger() {
-  spdlog::set_default_logger(spdlog::stderr_color_mt("hmloco-console"));
+  // Not registered by name: every in-process command (the tests run many) installs a fresh one.
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("hmloco", console));
 }
 
 void SetCommandLine(int argc, char** argv) {

@@ -50,7 +50,8 @@ class RunDirectory {
   std::shared_ptr<Lock> lock_;  // released when the last copy goes
 };
 
-// Console-only logging for commands without a run directory.
+// Console-only logging on stderr (stdout is for --json and other command output), installed
+// before every command; a run directory adds its log file (RunDirectory::InstallLogger).
 void InstallConsoleLogger();
 
 // The command line of this process ("hmloco train --config ..."), as RunCli received it.

@@ -182,7 +182,6 @@ ConfigOptions WithThePolicysEnv(const DatasetOptions& o) {
 }
 
 void RunDataset(const DatasetOptions& o) {
-  InstallConsoleLogger();
   RequireDistinctFiles({"--out", o.out}, {{"--checkpoint", o.checkpoint}});
   AppConfig config = WithThePolicysEnv(o).Load();
   if (o.samples > 0) config.dataset.samples = o.samples;
