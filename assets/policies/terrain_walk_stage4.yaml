@@ -1,4 +1,4 @@
-# The config terrain_walk.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage4.yaml
+# The config terrain_walk_stage4.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage4.yaml
 # resolved, warm-started from terrain_walk_stage3.h5 (docs/benchmarks.md: "Stage 4").
 robot:
   mjcf: assets/g1/g1.xml

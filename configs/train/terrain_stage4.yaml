@@ -1,7 +1,7 @@
 # Stage 4 of the terrain walker: continues assets/policies/terrain_walk_stage3.h5 (stage 3,
 # configs/train/terrain_stage3.yaml), whose 100-episode suite left 15 cm stairs down at 52 % falls
 # and its curriculum level at 3.7 of 10 (stairs up 2.6, every other type 5.6-6.8); its result
-# ships as terrain_walk.h5 (docs/benchmarks.md, "Stage 4"):
+# is kept as terrain_walk_stage4.h5 (docs/benchmarks.md, "Stage 4"):
 #   hmloco train --config configs/train/terrain_stage4.yaml --init-from assets/policies/terrain_walk_stage3.h5
 # One change against stage 3, the lever stage 3 measured on stairs up (at equal steps, 15 cm
 # stairs-up falls 79 % with twice the share vs 98 % without, docs/benchmarks.md):

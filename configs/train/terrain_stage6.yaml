@@ -1,16 +1,11 @@
-# Stage 6 of the terrain walker: continues stage 5 (configs/train/terrain_stage5.yaml), whose
-# curriculum held stairs up at level ~3.5 of 10 (12 cm risers) for its last 1800 iterations
-# while the other types sat at 4.5-6.9:
-#   hmloco train --config configs/train/terrain_stage6.yaml --init-from STAGE5.h5
-# One change against stage 5: the swing-height reward measures the foot's clearance over the
-# highest terrain up to 15 cm ahead of it along its velocity (rewards.feet_swing_height.lookahead)
-# instead of over the floor directly under it, which asked a swing towards a 15 cm riser to stay
-# below the riser's edge while the toe (12 cm ahead of the foot origin) meets it. The equal-step
-# control is the same run with lookahead 0 (docs/benchmarks.md, "Stage 6").
+# Stage 6 of the terrain walker, shipped as assets/policies/terrain_walk.h5: stage 5
+# (configs/train/terrain_stage5.yaml, kept as terrain_walk_stage5.h5) continued for 1600
+# iterations with the same shares and rewards, from its export:
+#   hmloco train --config configs/train/terrain_stage6.yaml --init-from assets/policies/terrain_walk_stage5.h5
+# It is the equal-step control of configs/train/terrain_stage6_lookahead.yaml (the same run with
+# the swing-height reward measured against the terrain ahead of the foot; docs/benchmarks.md,
+# "Stage 6"), which did not fall less.
 defaults: [terrain_stage5.yaml]
-
-rewards:
-  feet_swing_height: {weight: -20.0, target: 0.10, lookahead: 0.15}
 
 ppo:
   max_iterations: 1600
