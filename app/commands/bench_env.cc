@@ -3,7 +3,6 @@
 // falling robots) so that the shared host's changing core share hits both alike. With
 // --baseline-source NAME a second env, the same config with heightmap.source NAME, runs full-step
 // rounds in the same alternation: e.g. the eds source's step against the ground truth's.
-#include <mujoco/mujoco.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -15,6 +14,7 @@
 
 #include "app/cli_checks.h"
 #include "app/commands/command.h"
+#include "app/commands/solver_load.h"
 #include "app/env_factory.h"
 #include "app/run_directory.h"
 #include "envs/random.h"
@@ -57,10 +57,7 @@ void RunBenchEnv(const BenchEnvOptions& o) {
   }
 
   double physics_s = 0, full_s = 0, other_s = 0, baseline_s = 0;
-  struct {
-    double contacts = 0, rows = 0, iterations = 0;
-    long samples = 0;
-  } solver;  // sums over the physics rounds' control steps and envs
+  SolverLoad solver;  // over the physics rounds' control steps
   long physics_steps = 0, full_steps = 0, other_steps = 0, baseline_steps = 0;
   if (baseline) baseline->Step(pool[0]);  // warm-up
   env->Reset();
@@ -80,14 +77,7 @@ void RunBenchEnv(const BenchEnvOptions& o) {
       t0 = Clock::now();
       env->StepPhysicsOnly(pool[s % pool.size()]);
       round_s += std::chrono::duration<double>(Clock::now() - t0).count();
-      // What the solver faced in each env's last mj_step (outside the timed part).
-      for (int i = 0; i < n; ++i) {
-        const mjData* d = env->data(i);
-        solver.contacts += d->ncon;
-        solver.rows += d->nefc;
-        solver.iterations += d->solver_iter;
-      }
-      solver.samples += n;
+      solver.Sample(*env);  // outside the timed part
     }
     physics_s += round_s;
     physics_steps += static_cast<long>(o.round_steps) * n;
@@ -130,11 +120,6 @@ void RunBenchEnv(const BenchEnvOptions& o) {
        env->spec().heightmap_enabled ? env->spec().heightmap_grid.num_points() : 0},
       {"us_per_mj_step_per_thread",
        1e6 * physics_s * env->threads() / (physics_steps * env->spec().decimation)},
-      // The physics' load (why a heightfield step costs more than a plane's): per env and
-      // control step, at its last mj_step, under the random actions' mix of walking and falling.
-      {"contacts_per_env", solver.contacts / solver.samples},
-      {"constraint_rows_per_env", solver.rows / solver.samples},
-      {"solver_iterations_per_mj_step", solver.iterations / solver.samples},
       {"split",
        {{"physics", share(t.physics)},
         {"state_and_terminations", share(t.state)},
@@ -143,6 +128,8 @@ void RunBenchEnv(const BenchEnvOptions& o) {
         {"heightmap", t.heightmap / t.total},
         {"observations", t.observations / t.total}}},
   };
+  // The physics' load under the random actions' mix of walking and falling.
+  result.update(solver.Json());
   if (o.analytic_ab) {
     const double other_rate = other_steps / other_s;
     const bool analytic = config.env.sim.analytic_sphere_hfield;

@@ -14,6 +14,7 @@
 #include "app/atomic_file.h"
 #include "app/cli_checks.h"
 #include "app/commands/command.h"
+#include "app/commands/solver_load.h"
 #include "app/env_factory.h"
 #include "app/policy_contract.h"
 #include "app/run_directory.h"
@@ -42,9 +43,7 @@ struct Subject {
   StepTimings env_timings;
   int iterations = 0;
   int64_t env_steps = 0;
-  // The solver's load, sampled in every env at the end of each measured iteration.
-  double contacts = 0, rows = 0, solver_iterations = 0;
-  int64_t samples = 0;
+  SolverLoad solver;  // sampled at the end of each measured iteration
 
   void Run(bool measured) {
     env->ClearTimings();
@@ -66,12 +65,7 @@ struct Subject {
     env_timings.observations += t.observations;
     env_timings.total += t.total;
     ++iterations;
-    for (int i = 0; i < env->num_envs(); ++i) {
-      contacts += env->data(i)->ncon;
-      rows += env->data(i)->nefc;
-      solver_iterations += env->data(i)->solver_iter;
-    }
-    samples += env->num_envs();
+    solver.Sample(*env);
   }
 
   // Seconds per iteration of each part. The per-env parts are summed worker time: scaled to the
@@ -82,16 +76,16 @@ struct Subject {
     const double worker = t.physics + t.state + t.rewards + t.resets;
     const double loop_wall = std::max(0.0, t.total - t.heightmap - t.observations);
     auto wall = [&](double part) { return worker > 0 ? part / worker * loop_wall / n : 0.0; };
-    return {{"iteration_s", iteration_s / n},
-            {"env_steps_per_s", env_steps / iteration_s},
-            {"physics_s", wall(t.physics)},
-            {"env_other_s", wall(t.state + t.rewards + t.resets) + t.observations / n},
-            {"heightmap_s", t.heightmap / n},
-            {"inference_and_storage_s", (collect_s - t.total) / n},
-            {"update_s", update_s / n},
-            {"contacts_per_env", contacts / samples},
-            {"constraint_rows_per_env", rows / samples},
-            {"solver_iterations_per_mj_step", solver_iterations / samples}};
+    nlohmann::json split = {
+        {"iteration_s", iteration_s / n},
+        {"env_steps_per_s", env_steps / iteration_s},
+        {"physics_s", wall(t.physics)},
+        {"env_other_s", wall(t.state + t.rewards + t.resets) + t.observations / n},
+        {"heightmap_s", t.heightmap / n},
+        {"inference_and_storage_s", (collect_s - t.total) / n},
+        {"update_s", update_s / n}};
+    split.update(solver.Json());
+    return split;
   }
 };
 
