@@ -18,6 +18,9 @@ struct FootState {
   double last_air_time = 0.0;    // duration of the last completed swing (s)
   double last_contact_time = 0.0;  // duration of the last completed stance (s)
   double contact_force = 0.0;    // normal force from the terrain (N)
+  // Total force of the terrain on the foot (normal + friction), world frame (N): its horizontal
+  // part is large when the foot pushes against a riser instead of standing on a tread.
+  Eigen::Vector3d contact_force_w = Eigen::Vector3d::Zero();
   Eigen::Vector3d pos_w = Eigen::Vector3d::Zero();  // foot body position, world frame
   double height = 0.0;  // foot body origin above the terrain directly under it (m)
   Eigen::Vector3d vel_w = Eigen::Vector3d::Zero();  // foot body linear velocity, world frame

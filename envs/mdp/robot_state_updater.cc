@@ -124,6 +124,7 @@ void RobotStateUpdater::Update(const mjData* d, const TerrainMap& terrain, doubl
   UpdateKinematics(d, terrain, s);
 
   double foot_force[2] = {0.0, 0.0};
+  Eigen::Vector3d foot_force_w[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool illegal = false;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
@@ -143,6 +144,12 @@ void RobotStateUpdater::Update(const mjData* d, const TerrainMap& terrain, doubl
       illegal |= force[0] > contact_force_threshold_;
     } else {
       foot_force[role - 1] += force[0];
+      // con.frame's rows are the normal (from geom1 to geom2) and the two tangents; the force
+      // pushes geom2 along +normal, so it acts on the foot with this sign when the foot is geom2.
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(con.frame);
+      const Eigen::Vector3d on_geom2 =
+          frame.transpose() * Eigen::Vector3d(force[0], force[1], force[2]);
+      foot_force_w[role - 1] += other == con.geom2 ? on_geom2 : Eigen::Vector3d(-on_geom2);
     }
   }
   s->illegal_contact = illegal;
@@ -151,6 +158,7 @@ void RobotStateUpdater::Update(const mjData* d, const TerrainMap& terrain, doubl
     FootState& foot = s->feet[f];
     const bool contact = foot_force[f] > contact_force_threshold_;
     foot.contact_force = foot_force[f];
+    foot.contact_force_w = foot_force_w[f];
     foot.first_contact = contact && !foot.in_contact;
     foot.first_air = !contact && foot.in_contact;
     if (foot.first_contact) {

@@ -66,6 +66,26 @@ std::unique_ptr<RewardTerm> MakeFeetSlide(const RewardTermConfig& c, const Rewar
   });
 }
 
+// legged_gym's stumble, per foot: number of feet (0..2) pushed more sideways than up by the
+// terrain, |F_xy| > ratio * |F_z| (total terrain force on the foot, world frame). On a tread the
+// horizontal part is friction, at most ~mu * F_z (mu = 1 on the G1's floor); a foot against a
+// riser is pushed by a near-vertical face (a 5 cm heightfield cell makes a 15 cm riser a 72 deg
+// face: |F_xy| ~ 3 |F_z| without friction), so the default ratio 2 separates the two where
+// legged_gym's 5 assumes vertical mesh faces.
+std::unique_ptr<RewardTerm> MakeFeetStumble(const RewardTermConfig& c, const RewardSetup&) {
+  TermParams p(c);
+  const double ratio = p.PositiveNumber("ratio", 2.0);
+  p.CheckNoUnknown();
+  return MakeLambdaTerm([ratio](const RobotState& s) {
+    double feet = 0.0;
+    for (const FootState& f : s.feet) {
+      const Eigen::Vector3d& force = f.contact_force_w;
+      if (force.head<2>().norm() > ratio * std::abs(force.z())) feet += 1.0;
+    }
+    return feet;
+  });
+}
+
 // Unitree rl_gym's feet_swing_height, over the terrain: sum over feet in the air of
 // (height - target)^2, 0 for standing commands. height = the foot body's origin above the terrain
 // directly under it (lookahead 0), or above the highest terrain from there to `lookahead` m ahead

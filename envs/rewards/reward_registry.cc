@@ -23,6 +23,7 @@ const std::map<std::string, RewardFactory>& RewardRegistry() {
       {"feet_air_time", MakeFeetAirTime},
       {"feet_air_time_symmetry", MakeFeetAirTimeSymmetry},
       {"feet_slide", MakeFeetSlide},
+      {"feet_stumble", MakeFeetStumble},
       {"feet_swing_height", MakeFeetSwingHeight},
       {"feet_gait", MakeFeetGait},
   };

@@ -426,6 +426,22 @@ TEST(RewardTerms, FeetSlideCountsOnlyFeetInContact) {
   EXPECT_NEAR(term->Compute(s), 2.5, 1e-12);
 }
 
+TEST(RewardTerms, FeetStumbleCountsFeetPushedMoreSidewaysThanUp) {
+  auto term = Build("feet_stumble");  // ratio 2
+  RobotState s = MakeState();
+  EXPECT_EQ(term->Compute(s), 0.0);  // no contact, no force
+  s.feet[0].contact_force_w = {60.0, 80.0, 300.0};  // on a tread: friction 100 N under 300 N
+  s.feet[1].contact_force_w = {0.0, 0.0, 250.0};
+  EXPECT_EQ(term->Compute(s), 0.0);
+  s.feet[1].contact_force_w = {-150.0, 0.0, 50.0};  // against a riser: 150 N sideways, 50 N up
+  EXPECT_EQ(term->Compute(s), 1.0);
+  s.feet[0].contact_force_w = {0.0, 90.0, -40.0};  // |F_z| counts: a foot pressed down too
+  EXPECT_EQ(term->Compute(s), 2.0);
+  auto lenient = Build("feet_stumble", {{"ratio", 5.0}});  // legged_gym's
+  EXPECT_EQ(lenient->Compute(s), 0.0);
+  EXPECT_EQ(BuildErrorPath("feet_stumble", {{"ratio", 0.0}}), "rewards.feet_stumble.ratio");
+}
+
 TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerrain) {
   auto term = Build("feet_swing_height", {{"target", 0.1}});
   RobotState s = MakeState();

@@ -489,6 +489,46 @@ TEST(VecEnvStability, ZeroActionsOnAPlaneRaiseNoMujocoWarnings) {
   EXPECT_LE(dones, 3 * env.num_envs());
 }
 
+// Each foot's contact_force_w is the terrain's force on that foot: MuJoCo's own sum of the
+// contact forces on the foot body (cfrc_ext, linear part, from mj_rnePostConstraint), and it
+// holds the robot up (positive z) while the foot stands on the plane.
+TEST(VecEnvContacts, FootContactForceIsTheTerrainForceOnTheFootBody) {
+  EnvConfig config = SmallEnvConfig();
+  config.terrain.mode = "plane";
+  config.num_envs = 2;
+  VecEnv env(config);
+  env.Reset();
+  const mjModel* m = env.model();
+  int foot_body[2];
+  for (int f = 0; f < 2; ++f) {
+    foot_body[f] = mj_name2id(m, mjOBJ_BODY, config.robot.foot_bodies[f].c_str());
+    ASSERT_GE(foot_body[f], 0) << config.robot.foot_bodies[f];
+  }
+  mjData* copy = mj_makeData(m);
+  const Eigen::MatrixXf zero = Eigen::MatrixXf::Zero(env.action_dim(), env.num_envs());
+  int checked = 0;
+  for (int s = 0; s < 15; ++s) {
+    env.Step(zero);
+    for (int i = 0; i < env.num_envs(); ++i) {
+      if (env.dones()[i] > 0.0f) continue;  // the state after a reset has no contacts yet
+      mj_copyData(copy, m, env.data(i));
+      mj_rnePostConstraint(m, copy);
+      for (int f = 0; f < 2; ++f) {
+        const FootState& foot = env.state(i).feet[f];
+        const Eigen::Map<const Eigen::Vector3d> expected(copy->cfrc_ext + 6 * foot_body[f] + 3);
+        EXPECT_LT((foot.contact_force_w - expected).norm(), 1e-6 * (1.0 + expected.norm()))
+            << "env " << i << " foot " << f << " step " << s;
+        if (foot.in_contact) {
+          EXPECT_GT(foot.contact_force_w.z(), 0.0);
+          ++checked;
+        }
+      }
+    }
+  }
+  mj_deleteData(copy);
+  EXPECT_GT(checked, 10);  // the feet stood for most of the steps
+}
+
 TEST(VecEnvBenchmarkBaseline, PhysicsOnlyStepsTheSamePhysicsAndNothingElse) {
   EnvConfig config = SmallEnvConfig();
   VecEnv full(config), physics(config);
