@@ -12,6 +12,7 @@
 #include "envs/sensors/ray_caster.h"
 #include "envs/sensors/terrain_grid.h"
 #include "envs/terrain/terrain_map.h"
+#include "perception/dataset/frame_capture.h"
 #include "perception/lidar_projection.h"
 #include "perception/sensor_noise.h"
 
@@ -41,6 +42,8 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
   DepthCamera camera(m.get(), grid, options.sensors.depth);
   Lidar lidar(m.get(), grid, options.sensors.lidar);
   RangeImageProjector projector(options.sensors.range_image);
+  RangeImageProjector located_projector(options.sensors.range_image);
+  const double located_range = LidarLocatedRange(options.sensors);
   DepthNoiseModel depth_noise(options.sensors.depth_noise, camera.height(), camera.width(),
                               options.sensors.depth.max_range);
   LidarNoiseModel lidar_noise(options.sensors.lidar_noise);
@@ -72,7 +75,8 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
   result.terrain_cols = terrain.is_plane() ? 0 : terrain.ncol();
   Eigen::MatrixXf depth, marched, noisy;
   double march_ms = 0;
-  Eigen::Matrix3Xf points, cloud;
+  Eigen::Matrix3Xf points, cloud, located_points;
+  double located_ms = 0;
   double depth_ms = 0, lidar_ms = 0, proj_ms = 0, dn_ms = 0, ln_ms = 0, depth_base_ms = 0,
          lidar_base_ms = 0, points_sum = 0;
   int fast_frames = 0, base_frames = 0;
@@ -106,15 +110,24 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
         result.depth_pixels += diff.size();
         const int count = lidar.Scan(d.get(), frame_index, &points);
         auto t2 = Clock::now();
+        const int located_count = lidar.Scan(d.get(), frame_index, &located_points, located_range);
+        located_ms += Ms(t2, Clock::now());
         noisy = depth;
         cloud = points;
         auto t3 = Clock::now();
         depth_noise.Apply(rng, &noisy);
+        Rng located_rng = rng;  // the same noise for the located frame
         auto t4 = Clock::now();
         const int kept = lidar_noise.Apply(rng, &cloud, count);
         auto t5 = Clock::now();
         projector.Project(cloud, kept, lidar.projection_from_sensor());
         auto t6 = Clock::now();
+        const int located_kept = lidar_noise.Apply(located_rng, &located_points, located_count);
+        located_projector.Project(located_points, located_kept, lidar.projection_from_sensor());
+        result.lidar_located_pixels_off +=
+            (projector.range().array() != located_projector.range().array() ||
+             projector.mask().array() != located_projector.mask().array())
+                .count();
         depth_ms += Ms(t0, t1);
         lidar_ms += Ms(t1, t2);
         dn_ms += Ms(t3, t4);
@@ -184,6 +197,7 @@ SensorBenchmarkResult RunSensorBenchmark(const SensorBenchmarkOptions& options) 
   result.depth_ms = depth_ms / fast_frames;
   result.depth_ms_ray_march = march_ms / fast_frames;
   result.lidar_ms = lidar_ms / fast_frames;
+  result.lidar_ms_located = located_ms / fast_frames;
   result.projection_ms = proj_ms / fast_frames;
   result.depth_noise_ms = dn_ms / fast_frames;
   result.lidar_noise_ms = ln_ms / fast_frames;

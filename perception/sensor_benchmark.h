@@ -33,6 +33,11 @@ struct SensorBenchmarkResult {
   int64_t depth_raster_pixels_off = 0;
   int64_t depth_pixels = 0;
   double lidar_ms = 0.0;         // one LiDAR frame (points_per_frame rays), grid ray caster
+  // The same frame located only up to LidarLocatedRange (as the dataset and the eds source scan
+  // it), and the range-image pixels (range or mask) that differ from the full frame's after the
+  // same noise, over every frame of the fast path.
+  double lidar_ms_located = 0.0;
+  int64_t lidar_located_pixels_off = 0;
   double projection_ms = 0.0;    // projection + gap/nearest filling + medians of one frame
   double depth_noise_ms = 0.0;   // DepthNoiseModel::Apply on one image
   double lidar_noise_ms = 0.0;   // LidarNoiseModel::Apply on one frame

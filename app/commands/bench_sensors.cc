@@ -76,6 +76,9 @@ void RunBenchSensors(const BenchSensorsOptions& o) {
       {"depth_raster_pixels_off", s.depth_raster_pixels_off},
       {"depth_pixels", s.depth_pixels},
       {"lidar_ms", s.lidar_ms},
+      {"lidar_ms_located", s.lidar_ms_located},
+      {"lidar_located_speedup", s.lidar_ms_located > 0 ? s.lidar_ms / s.lidar_ms_located : 0.0},
+      {"lidar_located_pixels_off", s.lidar_located_pixels_off},
       {"projection_ms", s.projection_ms},
       {"depth_noise_ms", s.depth_noise_ms},
       {"lidar_noise_ms", s.lidar_noise_ms},
@@ -108,6 +111,9 @@ void RunBenchSensors(const BenchSensorsOptions& o) {
                  "{:.0f}x), projection {:.3f} ms per frame per env",
                  s.depth_ms, s.depth_ms_mj_ray, s.depth_ms_mj_ray / s.depth_ms, s.lidar_ms,
                  s.lidar_ms_mj_ray, s.lidar_ms_mj_ray / s.lidar_ms, s.projection_ms);
+    spdlog::info("LiDAR located to the range image's clip {:.3f} ms ({:.2f}x the full walk; {} "
+                 "range-image pixels differ)",
+                 s.lidar_ms_located, s.lidar_ms / s.lidar_ms_located, s.lidar_located_pixels_off);
     spdlog::info("dataset: {:.1f} samples/s ({} frames, {} envs)", samples_per_s, d.frames,
                  config.env.num_envs);
   }

@@ -1,5 +1,6 @@
 #include "envs/sensors/lidar.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hmloco {
@@ -52,16 +53,18 @@ void Lidar::PatternDirections(int64_t frame_index, Eigen::Matrix3Xd* dirs) const
   }
 }
 
-int Lidar::Scan(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points) {
-  return ScanImpl<false>(d, frame_index, points);
+int Lidar::Scan(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points,
+                double located_range) {
+  return ScanImpl<false>(d, frame_index, points, located_range);
 }
 
 int Lidar::ScanMjRay(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points) {
-  return ScanImpl<true>(d, frame_index, points);
+  return ScanImpl<true>(d, frame_index, points, config_.max_range);
 }
 
 template <bool kMjRay>
-int Lidar::ScanImpl(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points) {
+int Lidar::ScanImpl(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points,
+                    double located_range) {
   const int n = config_.points_per_frame;
   if (points->cols() != n) points->resize(3, n);
   PatternDirections(frame_index, &dirs_);
@@ -72,13 +75,30 @@ int Lidar::ScanImpl(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* poin
   caster_.BeginFrame(d, pos, axis, (90.0 - config_.elevation_max_deg) * kDegToRad,
                      (90.0 - config_.elevation_min_deg) * kDegToRad);
   const double blind = config_.blind_zone, max_range = config_.max_range;
+  const double walked = std::min(located_range, max_range);
   int count = 0;
   for (int k = 0; k < n; ++k) {
     const double* c = dirs_.col(k).data();
     const mjtNum dir[3] = {mat[0] * c[0] + mat[1] * c[1] + mat[2] * c[2],
                            mat[3] * c[0] + mat[4] * c[1] + mat[5] * c[2],
                            mat[6] * c[0] + mat[7] * c[1] + mat[8] * c[2]};
-    const double t = kMjRay ? caster_.CastMjRay(dir, max_range) : caster_.Cast(dir, max_range);
+    double t;
+    if (kMjRay) {
+      t = caster_.CastMjRay(dir, max_range);
+    } else {
+      t = caster_.Cast(dir, walked);
+      if (t < 0.0 && walked < max_range) {
+        const TerrainGrid& terrain = caster_.terrain();
+        if (terrain.SurelyHits(pos, dir, max_range)) {
+          t = walked;
+        } else {  // walk on from where the first walk stopped (the robot lies nearer)
+          const mjtNum from[3] = {pos[0] + walked * dir[0], pos[1] + walked * dir[1],
+                                  pos[2] + walked * dir[2]};
+          const double rest = terrain.Intersect(from, dir, max_range - walked);
+          t = rest >= 0.0 ? walked + rest : -1.0;
+        }
+      }
+    }
     if (t < blind) continue;  // miss (-1) or inside the blind zone
     float* p = points->col(count).data();
     p[0] = static_cast<float>(t * c[0]);

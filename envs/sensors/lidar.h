@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "envs/sensors/ray_caster.h"
@@ -35,7 +36,13 @@ class Lidar {
 
   // Casts frame `frame_index` from d's kinematics. *points is resized to (3 x points_per_frame)
   // if needed (first call only); returns the number of returns written to its first columns.
-  int Scan(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points);
+  // located_range < max_range (m) is for consumers that only need to know a return exists
+  // beyond it (a range image clipped nearer): rays are walked up to located_range, and a ray
+  // with no hit by then whose hit within max_range is certain (TerrainGrid::SurelyHits) is
+  // returned at located_range along its direction instead of being walked on; the others are
+  // walked to max_range as usual. The same rays return, in the same order.
+  int Scan(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points,
+           double located_range = std::numeric_limits<double>::infinity());
   // The same with mj_ray on the whole scene per ray (the benchmark's baseline).
   int ScanMjRay(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points);
 
@@ -50,7 +57,8 @@ class Lidar {
 
  private:
   template <bool kMjRay>
-  int ScanImpl(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points);
+  int ScanImpl(const mjData* d, int64_t frame_index, Eigen::Matrix3Xf* points,
+               double located_range);
 
   LidarConfig config_;
   SensorMount mount_;

@@ -161,6 +161,31 @@ double TerrainGrid::Intersect(const mjtNum origin[3], const mjtNum dir[3], doubl
   return IntersectGrid(origin, dir, max_dist);
 }
 
+bool TerrainGrid::SurelyHits(const mjtNum origin[3], const mjtNum dir[3], double max_dist) const {
+  if (is_plane_) return Intersect(origin, dir, max_dist) >= 0.0;
+  if (dir[2] >= 0.0) return false;
+  const double ground = Height(origin[0], origin[1]);  // NaN outside the grid
+  if (!(origin[2] > ground)) return false;
+  // The ray starts above the surface; once it is below the lowest corner of a region at a point
+  // inside it, it has crossed the surface. z is linear in t, so a segment's lowest point is one
+  // of its ends; a region is 3.2 m, so a ray crosses the map in a few steps.
+  const double u0 = (origin[0] - x0_) / dx_, v0 = (origin[1] - y0_) / dy_;
+  const double du = dir[0] / dx_, dv = dir[1] / dy_;
+  const double oz = origin[2], dz = dir[2];
+  double t0 = 0.0, t1 = max_dist;
+  if (!ClipSlab(u0, du, 0.0, ncol_ - 1, &t0, &t1)) return false;
+  if (!ClipSlab(v0, dv, 0.0, nrow_ - 1, &t0, &t1)) return false;
+  constexpr double kMargin = 1e-3;  // m: rounding never certifies a grazing ray
+  const auto below = [&](float lowest, double t) { return oz + t * dz < lowest - kMargin; };
+  if (below(zmin_, t1)) return true;  // below the whole grid's lowest point: no walk at all
+  const auto visit_region = [&](int gc, int gr, double, double tb) {
+    return below(region_min_[static_cast<size_t>(gr) * nrcol_ + gc], tb);
+  };
+  const double inv_g = 1.0 / (kBlock * kRegion);
+  return WalkCells(u0 * inv_g, v0 * inv_g, du * inv_g, dv * inv_g, t0, t1, 0, nrcol_ - 1, 0,
+                   nrrow_ - 1, visit_region);
+}
+
 double TerrainGrid::IntersectGrid(const mjtNum origin[3], const mjtNum dir[3],
                                   double max_dist) const {
   // Ray in grid units: u = column coordinate, v = row coordinate.

@@ -37,6 +37,13 @@ class TerrainGrid {
   // dir need not be unit (t is then in units of |dir|). Triangles are two-sided, as in MuJoCo.
   double Intersect(const mjtNum origin[3], const mjtNum dir[3], double max_dist) const;
 
+  // True when origin + t * dir surely meets the terrain at some t <= max_dist, found without
+  // walking cells: the origin is above the surface and, by max_dist, the ray passes below the
+  // lowest corner of a region or block (the bounds the walk keeps) at a point inside it, so it
+  // has crossed the surface. False says nothing (the ray may still hit). A plane is
+  // intersected exactly.
+  bool SurelyHits(const mjtNum origin[3], const mjtNum dir[3], double max_dist) const;
+
   // Surface height at world (x, y) on the grid's triangles; the plane's height for a plane;
   // NaN outside a heightfield's extent.
   double Height(double x, double y) const;

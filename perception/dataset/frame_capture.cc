@@ -1,5 +1,7 @@
 #include "perception/dataset/frame_capture.h"
 
+#include <algorithm>
+
 #include "envs/heightmap/heightmap_source.h"
 
 namespace hmloco {
@@ -14,6 +16,10 @@ DatasetLayout MakeDatasetLayout(const SensorsConfig& sensors, const HeightmapCon
   l.grid.nx = grid.nx;
   l.grid.ny = grid.ny;
   return l;
+}
+
+double LidarLocatedRange(const SensorsConfig& sensors) {
+  return sensors.range_image.max_range + std::max(0.1, 10.0 * sensors.lidar_noise.range_std);
 }
 
 FrameCapture::FrameCapture(const mjModel* m, std::shared_ptr<const TerrainGrid> grid,
@@ -31,7 +37,8 @@ FrameCapture::FrameCapture(const mjModel* m, std::shared_ptr<const TerrainGrid> 
       terrain_(terrain),
       grid_(HeightmapGrid::FromConfig(heightmap)),
       heightmap_config_(heightmap),
-      rng_(seed) {
+      rng_(seed),
+      lidar_located_range_(LidarLocatedRange(sensors)) {
   ValidateLidarNoiseConfig(sensors.lidar_noise);
   depth_.setZero(layout_.depth_rows, layout_.depth_cols);
   points_.setZero(3, lidar_.points_per_frame());
@@ -50,7 +57,7 @@ void FrameCapture::Capture(const mjData* d, const BaseKinematics& base, EpisodeB
   for (int r = 0; r < l.depth_rows; ++r) {
     for (int c = 0; c < l.depth_cols; ++c) depth[r * l.depth_cols + c] = depth_(r, c);
   }
-  const int count = lidar_.Scan(d, lidar_frame_++, &points_);
+  const int count = lidar_.Scan(d, lidar_frame_++, &points_, lidar_located_range_);
   const int kept = lidar_noise_.Apply(rng_, &points_, count);
   projector_.Project(points_, kept, lidar_.projection_from_sensor());
   float* range = buffer->range.data() + static_cast<size_t>(k) * l.range_size();

@@ -28,6 +28,11 @@ namespace hmloco {
 // The layout of the frames these configs produce.
 DatasetLayout MakeDatasetLayout(const SensorsConfig& sensors, const HeightmapConfig& heightmap);
 
+// How far the LiDAR locates its returns exactly for the range image (Lidar::Scan's
+// located_range): the image clips ranges at its max_range, so a return beyond only needs to
+// exist; ten range-noise sigmas more keep a noisy range from falling back under the clip.
+double LidarLocatedRange(const SensorsConfig& sensors);
+
 class FrameCapture {
  public:
   // Validates the configs (ConfigError "sensors.*" / "heightmap.*"); `terrain` and `grid` must
@@ -52,6 +57,7 @@ class FrameCapture {
   HeightmapGrid grid_;
   HeightmapConfig heightmap_config_;
   Rng rng_;
+  double lidar_located_range_;  // m: Lidar::Scan's located_range
   int64_t lidar_frame_ = 0;  // continues the non-repetitive scan pattern across episodes
   Eigen::MatrixXf depth_;    // (depth_rows x depth_cols)
   Eigen::Matrix3Xf points_;  // (3 x points_per_frame) sensor frame

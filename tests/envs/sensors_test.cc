@@ -121,6 +121,50 @@ TEST(TerrainGrid, AgreesWithMjRayOnHeightfield) {
   EXPECT_GT(shallow_hits, 300);
 }
 
+TEST(TerrainGrid, SurelyHitsOnlyRaysThatHitAndMostDescendingOnes) {
+  SensorScene s;
+  ASSERT_TRUE(s.m);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> ux(-4.0, 4.0), uy(-4.0, 4.0), uz(1.0, 1.6),
+      ud(1.0, 12.0);
+  double lowest = 1e9;
+  for (int r = 0; r < s.grid->nrow(); ++r) {
+    for (int c = 0; c < s.grid->ncol(); ++c) lowest = std::min<double>(lowest, s.grid->height(r, c));
+  }
+  int descending = 0, certified = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const mjtNum o[3] = {ux(rng), uy(rng), uz(rng)};  // above the surface (below 0.3 m)
+    Eigen::Vector3d v = RandomUnit(rng);
+    if (i % 2 == 0) v.z() = -std::abs(v.z()) * 0.4;
+    v.normalize();
+    const mjtNum dir[3] = {v.x(), v.y(), v.z()};
+    const double max_dist = ud(rng);
+    const bool sure = s.grid->SurelyHits(o, dir, max_dist);
+    if (sure) {
+      ++certified;
+      ASSERT_GE(s.grid->Intersect(o, dir, max_dist), 0.0) << "ray " << i;
+    }
+    if (v.z() >= 0.0) {
+      EXPECT_FALSE(sure) << "an ascending ray from above the surface is never sure";
+      continue;
+    }
+    // Certain by construction: it reaches the lowest height well inside the grid.
+    const double t = (o[2] - lowest + 0.002) / -v.z();  // 2 mm below the lowest point
+    const double x = o[0] + t * v.x(), y = o[1] + t * v.y();
+    if (t + 0.01 < max_dist && std::abs(x) < 4.9 && std::abs(y) < 4.9) {
+      ++descending;
+      EXPECT_TRUE(sure) << "ray " << i;
+    }
+  }
+  EXPECT_GT(descending, 500);
+  EXPECT_GE(certified, descending);
+  // Below the surface or outside the grid nothing is sure.
+  const mjtNum down[3] = {0, 0, -1};
+  const mjtNum below[3] = {0.0, 0.0, -1.0}, outside[3] = {7.0, 0.0, 2.0};
+  EXPECT_FALSE(s.grid->SurelyHits(below, down, 10.0));
+  EXPECT_FALSE(s.grid->SurelyHits(outside, down, 10.0));
+}
+
 TEST(TerrainGrid, HitsThePlateauAtTheHighestHeight) {
   // A plateau at the grid's maximum height: rays meeting it exactly at zmax must not be clipped.
   SensorScene s;

@@ -13,6 +13,7 @@
 #include "envs/sensors/lidar.h"
 #include "envs/sensors/terrain_grid.h"
 #include "perception/image_filters.h"
+#include "perception/sensor_noise.h"
 
 namespace hmloco {
 namespace {
@@ -153,6 +154,60 @@ TEST(RangeImageProjector, SimulatedLidarOnFloorMatchesRowRangeBounds) {
     }
   }
   EXPECT_GT(measured, 6000);
+}
+
+// Lidar::Scan's located_range, as FrameCapture uses it: returns beyond the range image's clip
+// that are only certified, not walked, give the same range image and mask as the full walk,
+// after the same noise, with the G1 on stairs, rough ground and boxes.
+TEST(Lidar, LocatedRangeGivesTheSameRangeImageAsTheFullWalk) {
+  TerrainConfig tc;
+  tc.types = {"stairs_up", "rough", "boxes", "stairs_down"};
+  tc.num_levels = 2;
+  tc.tile_size = 4.0;
+  tc.platform = 1.0;
+  tc.border = 0.5;
+  tc.seed = 3;
+  const TerrainMap map(tc);
+  const MjModelPtr m = BuildSceneModel(RobotConfig{}, SimConfig{}, map);
+  MjDataPtr d(mj_makeData(m.get()));
+  auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
+  Lidar lidar(m.get(), grid, LidarConfig{});
+  const RangeImageConfig image;  // filters on, clip at 3 m
+  LidarNoiseModel noise{LidarNoiseConfig{}};
+  RangeImageProjector full(image), located(image);
+  const double located_range = image.max_range + 0.2;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int certified = 0;
+  for (int pose = 0; pose < 6; ++pose) {
+    const Eigen::Vector2d centre = map.TileCenter(pose % 2, pose % 4);
+    d->qpos[0] = centre.x() + 1.5 * u(rng);
+    d->qpos[1] = centre.y() + 1.5 * u(rng);
+    d->qpos[2] = map.Height(d->qpos[0], d->qpos[1]) + 0.79;
+    const double yaw = M_PI * u(rng);
+    d->qpos[3] = std::cos(0.5 * yaw), d->qpos[4] = d->qpos[5] = 0.0, d->qpos[6] = std::sin(0.5 * yaw);
+    mj_forward(m.get(), d.get());
+    Eigen::Matrix3Xf a, b;
+    const int na = lidar.Scan(d.get(), pose, &a);
+    const int nb = lidar.Scan(d.get(), pose, &b, located_range);
+    ASSERT_EQ(na, nb) << "pose " << pose;
+    for (int k = 0; k < na; ++k) {
+      if (a.col(k) == b.col(k)) continue;
+      // Not walked: beyond the located range, returned at it along the same ray.
+      ASSERT_GT(a.col(k).norm(), located_range - 1e-4) << "pose " << pose << " point " << k;
+      ASSERT_NEAR(b.col(k).norm(), located_range, 1e-4);
+      ASSERT_GT(a.col(k).normalized().dot(b.col(k).normalized()), 1.0f - 1e-6f);  // float points
+      ++certified;
+    }
+    Rng noise_a(pose), noise_b(pose);
+    const int ka = noise.Apply(noise_a, &a, na), kb = noise.Apply(noise_b, &b, nb);
+    ASSERT_EQ(ka, kb);
+    full.Project(a, ka, lidar.projection_from_sensor());
+    located.Project(b, kb, lidar.projection_from_sensor());
+    ASSERT_TRUE(full.range() == located.range()) << "pose " << pose;
+    ASSERT_TRUE(full.mask() == located.mask()) << "pose " << pose;
+  }
+  EXPECT_GT(certified, 6 * 2000);  // the far returns were certified, not walked
 }
 
 TEST(RangeImageProjector, BoxEdgeLandsInTheRightColumns) {
