@@ -109,4 +109,17 @@ inline EnvConfig SmallEnvConfig() {
   return c;
 }
 
+// A small curriculum map of the step-like types (stairs both ways, rough, boxes) for the sensor
+// and heightmap agreement tests: `levels` rows of 4 types, square tiles, a 1 m platform.
+inline TerrainConfig MixedTerrainConfig(int levels, double tile_size, unsigned seed) {
+  TerrainConfig tc;
+  tc.types = {"stairs_up", "rough", "boxes", "stairs_down"};
+  tc.num_levels = levels;
+  tc.tile_size = tile_size;
+  tc.platform = 1.0;
+  tc.border = 0.5;
+  tc.seed = seed;
+  return tc;
+}
+
 }  // namespace hmloco::testing

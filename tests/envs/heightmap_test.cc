@@ -11,6 +11,7 @@
 #include "envs/heightmap/heightmap_source.h"
 #include "envs/heightmap/noisy_heightmap_source.h"
 #include "envs/scene.h"
+#include "tests/envs/env_test_config.h"
 
 namespace hmloco {
 namespace {
@@ -142,12 +143,7 @@ TEST(GroundTruthHeightmap, GridTurnsWithTheBaseYaw) {
 
 // Vertical mj_ray from above each grid point of robots at random poses on a mixed terrain.
 TEST(GroundTruthHeightmap, AgreesWithMjRay) {
-  TerrainConfig tc;
-  tc.types = {"stairs_up", "rough", "boxes", "stairs_down"};
-  tc.num_levels = 2;
-  tc.tile_size = 4.0;
-  tc.border = 0.5;
-  tc.seed = 5;
+  const TerrainConfig tc = testing::MixedTerrainConfig(2, 4.0, 5);
   const TerrainMap terrain(tc);
   RobotConfig robot;
   robot.mjcf = "tests/data/tiny_robot.xml";

@@ -18,6 +18,7 @@
 #include "envs/sensors/sensor_config.h"
 #include "envs/sensors/terrain_grid.h"
 #include "envs/terrain/terrain_map.h"
+#include "tests/envs/env_test_config.h"
 #include "tests/test_support.h"
 
 namespace hmloco {
@@ -234,19 +235,8 @@ TEST(TerrainGrid, FromTerrainMapMatchesTerrainHeightAndSceneModel) {
 }
 
 // A small curriculum map of stairs, rough ground and boxes (levels x 4 tiles of tile_size m).
-TerrainConfig StepsMapConfig(int levels, double tile_size, unsigned seed) {
-  TerrainConfig tc;
-  tc.types = {"stairs_up", "rough", "boxes", "stairs_down"};
-  tc.num_levels = levels;
-  tc.tile_size = tile_size;
-  tc.platform = 1.0;
-  tc.border = 0.5;
-  tc.seed = seed;
-  return tc;
-}
-
 TEST(RayCaster, AgreesWithMjRayOnG1Heightfield) {
-  const TerrainMap map(StepsMapConfig(2, 3.0, 9));
+  const TerrainMap map(testing::MixedTerrainConfig(2, 3.0, 9));
   const MjModelPtr m = BuildSceneModel(RobotConfig{}, SimConfig{}, map);
   MjDataPtr d(mj_makeData(m.get()));
   const Eigen::Vector2d centre = map.TileCenter(1, 0);
@@ -403,7 +393,7 @@ TEST(DepthCamera, SeesTheRobotAndMatchesMjRayOnHeightfield) {
 // ground, from cameras placed and turned at random (pitched, rolled, some near the steps): the
 // same depth at every pixel centre but the few whose ray grazes a silhouette edge.
 TEST(DepthCamera, RasterizedTerrainEqualsTheRayMarchPerPixel) {
-  const TerrainMap map(StepsMapConfig(3, 4.0, 4));
+  const TerrainMap map(testing::MixedTerrainConfig(3, 4.0, 4));
   const MjModelPtr m = BuildSceneModel(RobotConfig{}, SimConfig{}, map);
   MjDataPtr d(mj_makeData(m.get()));
   auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));

@@ -14,6 +14,7 @@
 #include "envs/sensors/terrain_grid.h"
 #include "perception/image_filters.h"
 #include "perception/sensor_noise.h"
+#include "tests/envs/env_test_config.h"
 
 namespace hmloco {
 namespace {
@@ -160,14 +161,7 @@ TEST(RangeImageProjector, SimulatedLidarOnFloorMatchesRowRangeBounds) {
 // that are only certified, not walked, give the same range image and mask as the full walk,
 // after the same noise, with the G1 on stairs, rough ground and boxes.
 TEST(Lidar, LocatedRangeGivesTheSameRangeImageAsTheFullWalk) {
-  TerrainConfig tc;
-  tc.types = {"stairs_up", "rough", "boxes", "stairs_down"};
-  tc.num_levels = 2;
-  tc.tile_size = 4.0;
-  tc.platform = 1.0;
-  tc.border = 0.5;
-  tc.seed = 3;
-  const TerrainMap map(tc);
+  const TerrainMap map(testing::MixedTerrainConfig(2, 4.0, 3));
   const MjModelPtr m = BuildSceneModel(RobotConfig{}, SimConfig{}, map);
   MjDataPtr d(mj_makeData(m.get()));
   auto grid = std::make_shared<TerrainGrid>(m.get(), mj_name2id(m.get(), mjOBJ_GEOM, "terrain"));
