@@ -12,6 +12,7 @@
 #       (defaults assets/policies/terrain_walk.h5, runs/closed-loop, 20)
 #   SUITES_ONLY=1 scripts/closed_loop_results.sh POLICY OUT      another policy on the same EDSs
 #   SUITES="gt eds-policy" ...       only these suites (default: all seven below)
+#   EDS_MODELS="walk policy" ...     only these reconstructors (default: all four)
 #
 # Prints the closed-loop table (scripts/closed_loop_table.py). Steps whose output exists are
 # skipped, so an interrupted run continues where it stopped.
@@ -45,10 +46,11 @@ if [ -z "${SUITES_ONLY:-}" ]; then
         --split test --out "$OUT/eds-$name/eval-on-$d" --json > "$OUT/eval-eds-$name-on-$d.json"
     done
   }
-  train walk walk
-  train policy policy
-  train policy-noisy policy --set eds.depth_noise_copies=4
-  train policy-edge policy --set eds.loss.edge_weight=0.05
+  models=" ${EDS_MODELS:-walk policy policy-noisy policy-edge} "
+  [[ $models != *" walk "* ]] || train walk walk
+  [[ $models != *" policy "* ]] || train policy policy
+  [[ $models != *" policy-noisy "* ]] || train policy-noisy policy --set eds.depth_noise_copies=4
+  [[ $models != *" policy-edge "* ]] || train policy-edge policy --set eds.loss.edge_weight=0.05
 fi
 
 SUITES=${SUITES:-gt noisy2cm eds-walk eds-policy eds-policy-edge eds-policy-noisydepth eds-policy-noisy-noisydepth}
