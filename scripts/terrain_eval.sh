@@ -5,6 +5,9 @@
 # and prints a markdown table (fall rate with its 95 % interval, tracking errors).
 # Usage: scripts/terrain_eval.sh POLICY.h5 OUT_DIR [EPISODES] [--set ...]
 # (HMLOCO=path/to/hmloco picks another binary, e.g. a copy that a rebuild cannot replace mid-run)
+# TERRAIN_COLUMNS=N lays N columns of the terrain side by side (default 1: one 8 m tile wide, where about
+# half the robots walk off the map before 20 s and end as off-terrain truncations; with 5, 40 m
+# wide, most stay on their terrain for the whole episode, so a fall rate is per 20 s on it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 policy=$1 out=$2 episodes=${3:-20}
@@ -20,9 +23,17 @@ declare -A suite=(
   [flat_tiles]="terrain.types=[flat]"
 )
 order=(stairs_up_15cm stairs_down_15cm slope_up_0.3 slope_down_0.3 boxes_15cm rough_8cm flat_tiles)
+columns=${TERRAIN_COLUMNS:-1}
 for name in "${order[@]}"; do
   sets=(--set terrain.mode=curriculum --set terrain.curriculum=false --set "terrain.type_shares=[]")
-  for kv in ${suite[$name]}; do sets+=(--set "$kv"); done
+  for kv in ${suite[$name]}; do
+    if [[ $kv == terrain.types=* ]]; then  # the type, repeated once per column
+      type=${kv#terrain.types=[}
+      type=${type%]}
+      kv="terrain.types=[$(printf "$type,%.0s" $(seq "$columns") | sed 's/,$//')]"
+    fi
+    sets+=(--set "$kv")
+  done
   "${HMLOCO:-build/hmloco}" eval --checkpoint "$policy" --episodes "$episodes" --out "$out/$name" \
     "${sets[@]}" "$@" > /dev/null 2> "$out.$name.log" || { cat "$out.$name.log"; exit 1; }
   rm -f "$out.$name.log"
