@@ -13,6 +13,10 @@
 #   SUITES_ONLY=1 scripts/closed_loop_results.sh POLICY OUT      another policy on the same EDSs
 #   SUITES="gt eds-policy" ...       only these suites (default: all seven below)
 #   EDS_MODELS="walk policy" ...     only these reconstructors (default: all four)
+#   DAGGER_SAMPLES="8000 16000" ...  DAgger rounds, one per entry (default none): POLICY records
+#                                    that many frames while it walks on the previous round's EDS
+#                                    (round 1: the policy-data one), and reconstructor dagger<k>
+#                                    is trained on that recording alone; suites eds-dagger<k>
 #
 # Prints the closed-loop table (scripts/closed_loop_table.py). Steps whose output exists are
 # skipped, so an interrupted run continues where it stopped.
@@ -41,7 +45,7 @@ if [ -z "${SUITES_ONLY:-}" ]; then
     [ -f "$OUT/eds-$name/eds_model.h5" ] || "$HMLOCO" train-eds --dataset "$OUT/dataset_$data.h5" \
       --modalities depth,lidar --depth-ae "$OUT/ae-depth/autoencoder_depth.h5" \
       --lidar-ae "$OUT/ae-lidar/autoencoder_lidar.h5" --out "$OUT/eds-$name" "$@"
-    for d in walk policy; do
+    for d in walk policy $([[ $data == walk || $data == policy ]] || echo "$data"); do
       [ -s "$OUT/eval-eds-$name-on-$d.json" ] || "$HMLOCO" eval-eds --model "$OUT/eds-$name/eds_model.h5" --dataset "$OUT/dataset_$d.h5" \
         --split test --out "$OUT/eds-$name/eval-on-$d" --json > "$OUT/eval-eds-$name-on-$d.json"
     done
@@ -51,6 +55,15 @@ if [ -z "${SUITES_ONLY:-}" ]; then
   [[ $models != *" policy "* ]] || train policy policy
   [[ $models != *" policy-noisy "* ]] || train policy-noisy policy --set eds.depth_noise_copies=4
   [[ $models != *" policy-edge "* ]] || train policy-edge policy --set eds.loss.edge_weight=0.05
+  previous=eds-policy round=0
+  for samples in ${DAGGER_SAMPLES:-}; do
+    round=$((round + 1))
+    [ -f "$OUT/dataset_policy_eds$round.h5" ] || "$HMLOCO" dataset \
+      --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" \
+      --set heightmap.source=eds --set heightmap.eds_model="$OUT/$previous/eds_model.h5"
+    train "dagger$round" "policy_eds$round"
+    previous=eds-dagger$round
+  done
 fi
 
 SUITES=${SUITES:-gt noisy2cm eds-walk eds-policy eds-policy-edge eds-policy-noisydepth eds-policy-noisy-noisydepth}
@@ -69,6 +82,9 @@ suite noisy2cm --set heightmap.source=noisy --set heightmap.noise.std=0.02 \
 suite eds-walk "${eds[@]}" --set heightmap.eds_model="$OUT/eds-walk/eds_model.h5"
 suite eds-policy "${eds[@]}" --set heightmap.eds_model="$OUT/eds-policy/eds_model.h5"
 suite eds-policy-edge "${eds[@]}" --set heightmap.eds_model="$OUT/eds-policy-edge/eds_model.h5"
+for k in 1 2 3 4; do
+  suite "eds-dagger$k" "${eds[@]}" --set heightmap.eds_model="$OUT/eds-dagger$k/eds_model.h5"
+done
 for m in policy policy-noisy; do
   suite "eds-$m-noisydepth" "${eds[@]}" --set heightmap.eds_model="$OUT/eds-$m/eds_model.h5" \
     --set sensors.depth_noise.closed_loop=true
@@ -77,6 +93,7 @@ declare -A label=([gt]="ground truth" [noisy2cm]="noisy 2 cm" [eds-walk]="EDS (w
   [eds-policy]="EDS (policy data)" [eds-policy-noisydepth]="EDS (policy data), noisy depth"
   [eds-policy-noisy-noisydepth]="EDS (policy data, noisy copies), noisy depth"
   [eds-policy-edge]="EDS (policy data, edge-aware loss)")
+for k in 1 2 3 4; do label[eds-dagger$k]="EDS (DAgger round $k)"; done
 rows=()
 for name in $SUITES; do rows+=("$TAG / ${label[$name]}=$OUT/$TAG-$name"); done
 scripts/closed_loop_table.py "${rows[@]}"
