@@ -1,6 +1,6 @@
-# The config terrain_walk.h5 was trained with (also stored inside the .h5), warm-started from
-# terrain_walk_stage5.h5: the lookahead run's equal-step control, i.e. configs/train/terrain_stage6.yaml
-# (its feet_swing_height lookahead 0 written out, runner.name terrain_stage6_control; docs/benchmarks.md: "Stage 6").
+# The config terrain_walk.h5 was trained with (also stored inside the .h5): stage 7's stumble arm,
+# configs/train/terrain_stage7_stumble10.yaml resolved, warm-started from terrain_walk_stage6.h5
+# (docs/benchmarks.md: "Stage 7").
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
@@ -53,7 +53,7 @@ terrain:
   border: 2.0
   seed: 1
   curriculum: true
-  max_init_level: 2
+  max_init_level: 5
   type_shares: [1, 1, 1, 1, 8, 4, 2]
 heightmap:
   enabled: true
@@ -122,7 +122,9 @@ rewards:
   feet_swing_height:
     weight: -20.0
     target: 0.10
-    lookahead: 0
+  feet_stumble:
+    weight: -10.0
+    ratio: 2.0
 observations:
   policy:
     history: 1
@@ -171,9 +173,9 @@ ppo:
   entropy_coef: 0.003
   gamma: 0.99
   lam: 0.95
-  max_iterations: 1600
+  max_iterations: 2000
 runner:
-  name: terrain_stage6_control
+  name: terrain_stage7_stumble10
   save_interval: 100
-  seed: 7
-  max_wall_clock_s: 3600
+  seed: 8
+  max_wall_clock_s: 0

@@ -1,5 +1,5 @@
 # The config terrain_walk_stage7.h5 was trained with (also stored inside the .h5): configs/train/terrain_stage7.yaml
-# resolved, warm-started from terrain_walk.h5 (stage 6; docs/benchmarks.md: "Stage 7").
+# resolved, warm-started from terrain_walk_stage6.h5 (stage 6; docs/benchmarks.md: "Stage 7").
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25

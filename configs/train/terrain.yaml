@@ -4,7 +4,8 @@
 # walking (its heightmap columns start at zero):
 #   hmloco train --config configs/train/terrain.yaml --init-from assets/policies/flat_walk.h5
 # docs/benchmarks.md has the run that produced assets/policies/terrain_walk_stage1.h5 (stage 1 of
-# the shipped terrain_walk.h5; stages 2-6 are configs/train/terrain_stage{2,3,4,5,6}.yaml).
+# the shipped terrain_walk.h5; stages 2-6 are configs/train/terrain_stage{2,3,4,5,6}.yaml, stage 7
+# configs/train/terrain_stage7_stumble10.yaml).
 defaults: [flat.yaml]
 
 terrain:

@@ -1,4 +1,5 @@
-# Stage 6 of the terrain walker, shipped as assets/policies/terrain_walk.h5: stage 5
+# Stage 6 of the terrain walker, kept as assets/policies/terrain_walk_stage6.h5 (shipped as
+# terrain_walk.h5 until stage 7): stage 5
 # (configs/train/terrain_stage5.yaml, kept as terrain_walk_stage5.h5) continued for 1600
 # iterations with the same shares and rewards, from its export:
 #   hmloco train --config configs/train/terrain_stage6.yaml --init-from assets/policies/terrain_walk_stage5.h5

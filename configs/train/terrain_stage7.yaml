@@ -1,6 +1,6 @@
-# Stage 7 of the terrain walker: stage 6 (assets/policies/terrain_walk.h5) continued with the same
+# Stage 7 of the terrain walker: stage 6 (assets/policies/terrain_walk_stage6.h5) continued with the same
 # shares and rewards, the control of an equal-step pair with configs/train/terrain_stage7_stumble.yaml:
-#   hmloco train --config configs/train/terrain_stage7.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage7.yaml --init-from assets/policies/terrain_walk_stage6.h5
 # Two changes against stage 6, both in the stumble arm too:
 #   - start levels drawn from 0..5 instead of 0..2: the warm-started policy already walks level 5
 #     on every type but stairs up, so the first ~400 iterations no longer climb back (a robot
