@@ -467,11 +467,16 @@ TEST(VecEnvBlind, DisabledHeightmapDropsThePolicySliceOnly) {
   EXPECT_THROW(VecEnv{blind}, ConfigError);
 }
 
-TEST(VecEnvStability, ZeroActionsOnAPlaneRaiseNoMujocoWarnings) {
+// The small test env on the plane with num_envs envs.
+EnvConfig PlaneEnvConfig(int num_envs) {
   EnvConfig config = SmallEnvConfig();
   config.terrain.mode = "plane";
-  config.num_envs = 3;
-  VecEnv env(config);
+  config.num_envs = num_envs;
+  return config;
+}
+
+TEST(VecEnvStability, ZeroActionsOnAPlaneRaiseNoMujocoWarnings) {
+  VecEnv env(PlaneEnvConfig(3));
   env.Reset();
   const Eigen::MatrixXf zero = Eigen::MatrixXf::Zero(env.action_dim(), env.num_envs());
   int dones = 0;
@@ -493,9 +498,7 @@ TEST(VecEnvStability, ZeroActionsOnAPlaneRaiseNoMujocoWarnings) {
 // contact forces on the foot body (cfrc_ext, linear part, from mj_rnePostConstraint), and it
 // holds the robot up (positive z) while the foot stands on the plane.
 TEST(VecEnvContacts, FootContactForceIsTheTerrainForceOnTheFootBody) {
-  EnvConfig config = SmallEnvConfig();
-  config.terrain.mode = "plane";
-  config.num_envs = 2;
+  const EnvConfig config = PlaneEnvConfig(2);
   VecEnv env(config);
   env.Reset();
   const mjModel* m = env.model();
