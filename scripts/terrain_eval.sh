@@ -5,9 +5,10 @@
 # and prints a markdown table (fall rate with its 95 % interval, tracking errors).
 # Usage: scripts/terrain_eval.sh POLICY.h5 OUT_DIR [EPISODES] [--set ...]
 # (HMLOCO=path/to/hmloco picks another binary, e.g. a copy that a rebuild cannot replace mid-run)
-# TERRAIN_COLUMNS=N lays N columns of the terrain side by side (default 1: one 8 m tile wide, where about
-# half the robots walk off the map before 20 s and end as off-terrain truncations; with 5, 40 m
-# wide, most stay on their terrain for the whole episode, so a fall rate is per 20 s on it).
+# TERRAIN_COLUMNS=N lays N columns of the terrain side by side (default 1: one 8 m tile wide,
+# where about half the robots walk off the map before 20 s and end as off-terrain truncations;
+# with 5, 40 m wide, most stay on their terrain for the whole episode, so a fall rate is per
+# 20 s on it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 policy=$1 out=$2 episodes=${3:-20}

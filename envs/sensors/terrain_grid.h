@@ -39,7 +39,7 @@ class TerrainGrid {
 
   // True when origin + t * dir surely meets the terrain at some t <= max_dist, found without
   // walking cells: the origin is above the surface and, by max_dist, the ray passes below the
-  // lowest corner of a region or block (the bounds the walk keeps) at a point inside it, so it
+  // grid's or a region's lowest corner (the bounds the walk keeps) at a point inside it, so it
   // has crossed the surface. False says nothing (the ray may still hit). A plane is
   // intersected exactly.
   bool SurelyHits(const mjtNum origin[3], const mjtNum dir[3], double max_dist) const;

@@ -234,7 +234,6 @@ TEST(TerrainGrid, FromTerrainMapMatchesTerrainHeightAndSceneModel) {
   }
 }
 
-// A small curriculum map of stairs, rough ground and boxes (levels x 4 tiles of tile_size m).
 TEST(RayCaster, AgreesWithMjRayOnG1Heightfield) {
   const TerrainMap map(testing::MixedTerrainConfig(2, 3.0, 9));
   const MjModelPtr m = BuildSceneModel(RobotConfig{}, SimConfig{}, map);
