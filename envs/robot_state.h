@@ -24,6 +24,9 @@ struct FootState {
   Eigen::Vector3d pos_w = Eigen::Vector3d::Zero();  // foot body position, world frame
   double height = 0.0;  // foot body origin above the terrain directly under it (m)
   Eigen::Vector3d vel_w = Eigen::Vector3d::Zero();  // foot body linear velocity, world frame
+  // World positions of the foot's collision geoms (the G1's four sole spheres), (3, geoms): where
+  // the sole meets the ground, for terms that look at the terrain under the whole foot.
+  Eigen::Matrix3Xd sole_points_w;
 };
 
 struct VelocityCommand {

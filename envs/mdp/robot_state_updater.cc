@@ -1,6 +1,7 @@
 #include "envs/mdp/robot_state_updater.h"
 
 #include <cmath>
+#include <utility>
 
 namespace hmloco {
 namespace {
@@ -42,6 +43,10 @@ RobotStateUpdater::RobotStateUpdater(const mjModel* model, const RobotConfig& ro
     const int body = model->geom_bodyid[g];
     if (body == foot_body_[0]) geom_role_[g] = 1;
     if (body == foot_body_[1]) geom_role_[g] = 2;
+    const bool collides = model->geom_contype[g] != 0 || model->geom_conaffinity[g] != 0;
+    for (int f = 0; f < 2; ++f) {
+      if (collides && body == foot_body_[f]) sole_geoms_[f].push_back(g);
+    }
     for (int b : illegal) {
       if (body == b) geom_role_[g] = 3;
     }
@@ -62,6 +67,9 @@ void RobotStateUpdater::Allocate(RobotState* state) const {
   state->Allocate(pd_.num_joints());
   state->joint_lower = lower_;
   state->joint_upper = upper_;
+  for (int f = 0; f < 2; ++f) {
+    state->feet[f].sole_points_w.setZero(3, static_cast<Eigen::Index>(sole_geoms_[f].size()));
+  }
 }
 
 void RobotStateUpdater::UpdateKinematics(const mjData* d, const TerrainMap& terrain,
@@ -91,6 +99,10 @@ void RobotStateUpdater::UpdateKinematics(const mjData* d, const TerrainMap& terr
     s->feet[f].vel_w = Eigen::Vector3d(vel[3], vel[4], vel[5]);
     s->feet[f].height = s->feet[f].pos_w.z() - terrain.Height(s->feet[f].pos_w.x(),
                                                                s->feet[f].pos_w.y());
+    for (size_t k = 0; k < sole_geoms_[f].size(); ++k) {
+      const mjtNum* p = d->geom_xpos + 3 * sole_geoms_[f][k];
+      s->feet[f].sole_points_w.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(p[0], p[1], p[2]);
+    }
   }
 }
 
@@ -100,13 +112,13 @@ void RobotStateUpdater::Reset(const mjData* d, const TerrainMap& terrain, RobotS
   s->torque.setZero();
   s->action.setZero();
   s->last_action.setZero();
-  for (FootState& foot : s->feet) {
-    const Eigen::Vector3d pos = foot.pos_w, vel = foot.vel_w;
-    const double height = foot.height;
-    foot = FootState();
-    foot.pos_w = pos;
-    foot.vel_w = vel;
-    foot.height = height;
+  for (FootState& foot : s->feet) {  // timers and forces cleared, kinematics kept
+    FootState cleared;
+    cleared.pos_w = foot.pos_w;
+    cleared.vel_w = foot.vel_w;
+    cleared.height = foot.height;
+    cleared.sole_points_w.swap(foot.sole_points_w);
+    foot = std::move(cleared);
   }
   s->illegal_contact = false;
   s->terminated = false;

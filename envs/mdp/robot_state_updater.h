@@ -39,6 +39,7 @@ class RobotStateUpdater {
   const PdController& pd_;
   int base_body_ = -1, root_qpos_adr_ = 0, root_dof_adr_ = 0, terrain_geom_ = -1;
   int foot_body_[2] = {-1, -1};
+  std::vector<int> sole_geoms_[2];  // per foot: its geoms that collide (FootState::sole_points_w)
   // Per geom: 0 none, 1 left foot, 2 right foot, 3 illegal-contact body.  (ngeom)
   std::vector<unsigned char> geom_role_;
   Eigen::VectorXd lower_, upper_;  // (num_joints) soft joint limits

@@ -86,6 +86,35 @@ std::unique_ptr<RewardTerm> MakeFeetStumble(const RewardTermConfig& c, const Rew
   });
 }
 
+// Feet standing on an edge (extreme-parkour's feet_edge, over the heightfield): number of feet
+// (0..2) in contact whose sole points (FootState::sole_points_w) stand over terrain heights that
+// differ by more than `drop` m: the sole straddles a riser or a box edge, part of it over the
+// lower level, where a small slip rolls the foot off (stepping down) or the toe stands against
+// the riser (stepping up). The default 7 cm is above what a 0.4 slope or 8 cm rough ground puts
+// under the G1's sole and below a 15 cm riser or box edge: of 20000 random placements of its four
+// sole spheres (any yaw), none on those two, 40 % on 15 cm stairs and 12 % on 15 cm boxes do.
+std::unique_ptr<RewardTerm> MakeFeetEdge(const RewardTermConfig& c, const RewardSetup& setup) {
+  TermParams p(c);
+  const double drop = p.PositiveNumber("drop", 0.07);
+  p.CheckNoUnknown();
+  if (setup.terrain == nullptr) throw ConfigError("rewards." + c.name, "needs the env's terrain");
+  const TerrainMap* terrain = setup.terrain;
+  return MakeLambdaTerm([drop, terrain](const RobotState& s) {
+    double feet = 0.0;
+    for (const FootState& f : s.feet) {
+      if (!f.in_contact || f.sole_points_w.cols() == 0) continue;
+      double low = 1e9, high = -1e9;
+      for (Eigen::Index k = 0; k < f.sole_points_w.cols(); ++k) {
+        const double h = terrain->Height(f.sole_points_w(0, k), f.sole_points_w(1, k));
+        low = std::min(low, h);
+        high = std::max(high, h);
+      }
+      if (high - low > drop) feet += 1.0;
+    }
+    return feet;
+  });
+}
+
 // Unitree rl_gym's feet_swing_height, over the terrain: sum over feet in the air of
 // (height - target)^2, 0 for standing commands. height = the foot body's origin above the terrain
 // directly under it (lookahead 0), or above the highest terrain from there to `lookahead` m ahead

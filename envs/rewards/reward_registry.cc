@@ -24,6 +24,7 @@ const std::map<std::string, RewardFactory>& RewardRegistry() {
       {"feet_air_time_symmetry", MakeFeetAirTimeSymmetry},
       {"feet_slide", MakeFeetSlide},
       {"feet_stumble", MakeFeetStumble},
+      {"feet_edge", MakeFeetEdge},
       {"feet_swing_height", MakeFeetSwingHeight},
       {"feet_gait", MakeFeetGait},
   };

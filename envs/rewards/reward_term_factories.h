@@ -33,6 +33,7 @@ std::unique_ptr<RewardTerm> MakeFeetAirTimeSymmetry(const RewardTermConfig& c,
                                                     const RewardSetup& s);
 std::unique_ptr<RewardTerm> MakeFeetSlide(const RewardTermConfig& c, const RewardSetup& s);
 std::unique_ptr<RewardTerm> MakeFeetStumble(const RewardTermConfig& c, const RewardSetup& s);
+std::unique_ptr<RewardTerm> MakeFeetEdge(const RewardTermConfig& c, const RewardSetup& s);
 std::unique_ptr<RewardTerm> MakeFeetSwingHeight(const RewardTermConfig& c, const RewardSetup& s);
 std::unique_ptr<RewardTerm> MakeFeetGait(const RewardTermConfig& c, const RewardSetup& s);
 

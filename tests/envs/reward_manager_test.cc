@@ -15,6 +15,7 @@
 
 #include "envs/env_config.h"
 #include "envs/robot_state.h"
+#include "envs/terrain/terrain_map.h"
 
 // Counts every global operator new of this test executable (the allocation test reads it).
 namespace {
@@ -53,6 +54,17 @@ RewardSetup MakeSetup() {
   }
   setup.default_pos = Eigen::VectorXd::Zero(kNumJoints);
   setup.torque_limit = Eigen::VectorXd::Constant(kNumJoints, 88.0);
+  // One 4 m tile of 15 cm stairs around the origin, for the terms that read the terrain.
+  static const TerrainMap* const stairs = [] {
+    TerrainConfig tc;
+    tc.types = {"stairs_up"};
+    tc.num_levels = 1;
+    tc.tile_size = 4.0;
+    tc.border = 0.5;
+    tc.step_min = tc.step_max = 0.15;
+    return new TerrainMap(tc);
+  }();
+  setup.terrain = stairs;
   return setup;
 }
 
@@ -110,6 +122,7 @@ RobotState RandomState(std::mt19937& rng) {
     f.last_air_time = 0.5 + 0.5 * u(rng);
     f.last_contact_time = 0.5 + 0.5 * u(rng);
     f.vel_w = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    f.sole_points_w = 2.0 * Eigen::Matrix3Xd::NullaryExpr(3, 4, [&] { return u(rng); });
   }
   s.command.vx = u(rng);
   s.command.vy = 0.5 * u(rng);

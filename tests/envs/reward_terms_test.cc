@@ -442,6 +442,63 @@ TEST(RewardTerms, FeetStumbleCountsFeetPushedMoreSidewaysThanUp) {
   EXPECT_EQ(BuildErrorPath("feet_stumble", {{"ratio", 0.0}}), "rewards.feet_stumble.ratio");
 }
 
+TEST(RewardTerms, FeetEdgeCountsFeetInContactWhoseSoleStraddlesAStep) {
+  // One tile of 15 cm stairs up; a sole 14 cm long (the G1's heel to toe spheres) along x.
+  TerrainConfig tc;
+  tc.types = {"stairs_up"};
+  tc.num_levels = 1;
+  tc.tile_size = 4.0;
+  tc.border = 0.5;
+  tc.platform = 1.0;
+  tc.step_min = tc.step_max = 0.15;
+  const TerrainMap map(tc);
+  const Eigen::Vector2d centre = map.TileCenter(0, 0);
+  double riser_x = 0.0;  // the first x right of the centre where the ground rises 14 cm in 6 cm
+  for (double x = centre.x(); x < centre.x() + 1.8 && riser_x == 0.0; x += 0.01) {
+    if (map.Height(x + 0.06, centre.y()) - map.Height(x, centre.y()) > 0.14) riser_x = x;
+  }
+  ASSERT_NE(riser_x, 0.0) << "no 15 cm riser found";
+  auto sole = [&](double heel_x) {  // heel_l, heel_r, toe_l, toe_r at sphere height
+    Eigen::Matrix3Xd points(3, 4);
+    const double y = centre.y();
+    for (int k = 0; k < 4; ++k) {
+      const double x = heel_x + (k >= 2 ? 0.14 : 0.0);
+      points.col(k) = Eigen::Vector3d(x, y + (k % 2 == 0 ? 0.025 : -0.025),
+                                      map.Height(x, y) + 0.015);
+    }
+    return points;
+  };
+
+  RewardSetup setup = G1Setup();
+  setup.terrain = &map;
+  RewardTermConfig config;
+  config.name = "feet_edge";
+  config.weight = 1.0;
+  const auto term = RewardRegistry().at("feet_edge")(config, setup);
+  RobotState s = MakeState();
+  s.feet[0].in_contact = s.feet[1].in_contact = true;
+  s.feet[0].sole_points_w = sole(riser_x - 0.30);  // whole sole on the lower tread
+  s.feet[1].sole_points_w = sole(riser_x + 0.08);  // whole sole on the upper tread
+  EXPECT_EQ(term->Compute(s), 0.0);
+  s.feet[1].sole_points_w = sole(riser_x - 0.07);  // heel below, toe above the riser
+  EXPECT_EQ(term->Compute(s), 1.0);
+  s.feet[0].sole_points_w = sole(riser_x - 0.10);
+  EXPECT_EQ(term->Compute(s), 2.0);
+  s.feet[0].in_contact = false;  // a foot in the air stands on nothing
+  EXPECT_EQ(term->Compute(s), 1.0);
+  config.params = {{"drop", 0.2}};  // higher than the riser: no edge
+  EXPECT_EQ(RewardRegistry().at("feet_edge")(config, setup)->Compute(s), 0.0);
+
+  EXPECT_EQ(BuildErrorPath("feet_edge", {}), "rewards.feet_edge");  // needs the terrain
+  config.params = {{"drop", 0.0}};
+  try {
+    RewardRegistry().at("feet_edge")(config, setup);
+    ADD_FAILURE() << "drop 0 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "rewards.feet_edge.drop");
+  }
+}
+
 TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerrain) {
   auto term = Build("feet_swing_height", {{"target", 0.1}});
   RobotState s = MakeState();

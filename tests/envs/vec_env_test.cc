@@ -532,6 +532,31 @@ TEST(VecEnvContacts, FootContactForceIsTheTerrainForceOnTheFootBody) {
   EXPECT_GT(checked, 10);  // the feet stood for most of the steps
 }
 
+TEST(VecEnvContacts, SolePointsAreTheFootCollisionGeomsInTheWorld) {
+  const EnvConfig config = PlaneEnvConfig(2);
+  VecEnv env(config);
+  env.Reset();
+  const Eigen::MatrixXf zero = Eigen::MatrixXf::Zero(env.action_dim(), env.num_envs());
+  for (int s = 0; s < 3; ++s) env.Step(zero);
+  const mjModel* m = env.model();
+  for (int f = 0; f < 2; ++f) {
+    // The G1's four sole spheres, in the order of the model's geoms.
+    const std::string side = f == 0 ? "left" : "right";
+    const std::vector<std::string> names = {side + "_foot_heel_l", side + "_foot_heel_r",
+                                            side + "_foot_toe_l", side + "_foot_toe_r"};
+    const FootState& foot = env.state(0).feet[f];
+    ASSERT_EQ(foot.sole_points_w.cols(), 4) << side;
+    for (int k = 0; k < 4; ++k) {
+      const int g = mj_name2id(m, mjOBJ_GEOM, names[k].c_str());
+      ASSERT_GE(g, 0) << names[k];
+      const Eigen::Map<const Eigen::Vector3d> expected(env.data(0)->geom_xpos + 3 * g);
+      EXPECT_LT((foot.sole_points_w.col(k) - expected).norm(), 1e-12) << names[k];
+    }
+    // Standing on the plane: the spheres (radius 1.5 cm) rest on it.
+    EXPECT_NEAR(foot.sole_points_w.row(2).mean(), 0.015, 0.01) << side;
+  }
+}
+
 TEST(VecEnvBenchmarkBaseline, PhysicsOnlyStepsTheSamePhysicsAndNothingElse) {
   EnvConfig config = SmallEnvConfig();
   VecEnv full(config), physics(config);
