@@ -29,6 +29,20 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
     rows[i].level = env->curriculum().level(i);
   }
   std::vector<char> finished(n, 0);
+  // Terrain height under each base over the last second, a ring per env: (window x n).
+  const int window = std::max(1, static_cast<int>(std::lround(1.0 / env->step_dt())));
+  Eigen::MatrixXd ground(window, n);
+  std::vector<int> live_steps(n, 0);
+  std::vector<Eigen::Vector2d> spawn(n), last_xy(n);
+  auto ground_under = [&](int i) {
+    const Eigen::Vector3d& p = env->state(i).base_pos_w;
+    return env->terrain().Height(p.x(), p.y());
+  };
+  for (int i = 0; i < n; ++i) {
+    spawn[i] = last_xy[i] = env->state(i).base_pos_w.head<2>();
+    ground(0, i) = ground_under(i);
+    live_steps[i] = 1;
+  }
   // The policy's heightmap against the ground truth, cell by cell, on every live step: what a
   // noisy or EDS source costs in the closed loop (0 for the ground-truth source).
   const bool has_heightmap = env->spec().heightmap_enabled;
@@ -51,8 +65,15 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
         r.fell = env->time_outs()[i] == 0;
         r.off_terrain = !r.fell && r.length_s < max_length_s - 0.5 * env->step_dt();
         r.level_after = env->curriculum().level(i);
+        const int last = (live_steps[i] - 1) % window;
+        const int second_before = live_steps[i] >= window ? live_steps[i] % window : 0;
+        r.distance_m = (last_xy[i] - spawn[i]).norm();
+        r.rise_last_s_m = ground(last, i) - ground(second_before, i);
         continue;
       }
+      last_xy[i] = env->state(i).base_pos_w.head<2>();
+      ground(live_steps[i] % window, i) = ground_under(i);
+      ++live_steps[i];
       if (has_heightmap) {
         const auto diff = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
         heightmap_abs_sum += diff.cwiseAbs().sum();

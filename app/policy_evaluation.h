@@ -23,6 +23,11 @@ struct EpisodeRow {
   double lin_err = 0, ang_err = 0;  // time-averaged tracking errors (m/s, rad/s)
   bool fell = false;         // ended by a termination
   bool off_terrain = false;  // walked off the tile grid (a truncation, not a fall)
+  // Where the episode ended, from its last live state: the base's horizontal distance from its
+  // spawn point (the curriculum's D), and the terrain height under the base then minus one
+  // second before (> 0 climbing, < 0 descending): on a stairs tile, whether falls come going up
+  // its steps or down into the next tile.
+  double distance_m = 0, rise_last_s_m = 0;
 };
 
 struct PolicyEvaluation {

@@ -82,6 +82,8 @@ void RunEval(const EvalOptions& o) {
                         {"fell", r.fell},
                         {"off_terrain", r.off_terrain},
                         {"length_s", Round(r.length_s)},
+                        {"distance_m", Round(r.distance_m)},
+                        {"rise_last_s_m", Round(r.rise_last_s_m)},
                         {"return", Round(r.return_sum)},
                         {"lin_vel_error", Round(r.lin_err)},
                         {"ang_vel_error", Round(r.ang_err)}});

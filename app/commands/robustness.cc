@@ -129,7 +129,7 @@ plot::Panel LevelPanel(const nlohmann::json& kinds, bool metres, const std::stri
   for (const auto& [kind, rows] : kinds.items()) {
     ++index;
     if (LevelInMetres(kind) != metres) continue;
-    plot::Series series{kind, plot::SeriesColor(index), {}, {}};
+    plot::Series series{kind, plot::SeriesColor(index), {}, {}, {}, {}};
     for (const auto& row : rows) {
       series.x.push_back(row["level"].get<double>());
       const auto& v = row["all"][key];

@@ -85,6 +85,17 @@ TEST(Eval, WritesRowsPerTerrainAndEpisodeIntoOut) {
   int falls = 0;
   for (const auto& e : j["per_episode"]) falls += e["fell"].get<bool>();
   EXPECT_DOUBLE_EQ(j["fall_rate"].get<double>(), falls / 4.0);
+  for (const auto& e : j["per_episode"]) {
+    // A few seconds of a tiny policy: it ends near its spawn point, on its own tile; a flat
+    // tile has no rise.
+    const double distance = e["distance_m"].get<double>();
+    EXPECT_GE(distance, 0.0);
+    EXPECT_LT(distance, 4.0);
+    if (e["terrain"] == "flat") {
+      EXPECT_EQ(e["rise_last_s_m"].get<double>(), 0.0);
+    }
+    EXPECT_LT(std::abs(e["rise_last_s_m"].get<double>()), 0.2);
+  }
   // Envs alternate over the two types.
   EXPECT_EQ(j["by_terrain"]["flat"]["episodes"], 2);
   EXPECT_EQ(j["by_terrain"]["rough"]["episodes"], 2);
