@@ -155,6 +155,7 @@ nlohmann::json TerrainJson(const TerrainConfig& t) {
             {"num_levels", t.num_levels},
             {"curriculum", t.curriculum},
             {"max_init_level", t.max_init_level},
+            {"demote_fraction", t.demote_fraction},
             {"seed", t.seed},
             {"slope_rise", {t.slope_rise_min, t.slope_rise_max}},
             {"rough", {t.rough_min, t.rough_max}},

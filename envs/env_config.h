@@ -62,6 +62,9 @@ struct TerrainConfig {
   // Curriculum.
   bool curriculum = true;
   int max_init_level = 2;          // initial levels drawn from 0..max_init_level
+  // Demoted when an episode covered less than this share of |command| x episode length (Isaac
+  // Lab's 0.5); lower keeps a robot that is slow but safe on its level.
+  double demote_fraction = 0.5;
   // Envs per type in these integer ratios, one entry per type (Isaac Lab's sub-terrain
   // proportions); empty: every type the same share.
   std::vector<int> type_shares;

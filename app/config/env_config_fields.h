@@ -74,6 +74,8 @@ void Fields(V& v, TerrainConfig& c) {
   v.Field("platform", &c.platform, Range{0.0, 100.0}, "flat spawn platform in each tile's centre (m)");
   v.Field("curriculum", &c.curriculum, Any{}, "promote / demote each env's level after its episodes");
   v.Field("max_init_level", &c.max_init_level, Range{0, 100}, "start levels drawn from 0 .. this");
+  v.Field("demote_fraction", &c.demote_fraction, Range{0.0, 1.0},
+          "demoted below this share of |command| x episode length walked");
   v.Field("type_shares", &c.type_shares, Any{},
           "envs per type in these integer ratios (one per type); empty: equal shares");
 }

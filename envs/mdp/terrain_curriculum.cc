@@ -10,10 +10,14 @@ TerrainCurriculum::TerrainCurriculum(const TerrainMap& terrain, const TerrainCon
     : terrain_(terrain),
       enabled_(config.curriculum && !terrain.is_plane()),
       max_init_level_(std::clamp(config.max_init_level, 0, terrain.num_levels() - 1)),
+      demote_fraction_(config.demote_fraction),
       levels_(num_envs, 0),
       columns_(num_envs, 0) {
   if (config.max_init_level < 0) {
     throw ConfigError("terrain.max_init_level", "must be >= 0");
+  }
+  if (!(config.demote_fraction >= 0.0 && config.demote_fraction <= 1.0)) {
+    throw ConfigError("terrain.demote_fraction", "must be in [0, 1]");
   }
   const int num_types = std::max(1, terrain.num_types());
   std::vector<int> shares = config.type_shares;
@@ -51,7 +55,7 @@ void TerrainCurriculum::Update(int env, double distance, double command_speed,
                                double episode_length_s, Rng* rng) {
   if (!enabled_) return;
   const bool up = distance > 0.5 * terrain_.tile_size();
-  const bool down = !up && distance < 0.5 * command_speed * episode_length_s;
+  const bool down = !up && distance < demote_fraction_ * command_speed * episode_length_s;
   int level = levels_[env] + (up ? 1 : 0) - (down ? 1 : 0);
   if (level >= terrain_.num_levels()) level = rng->UniformInt(terrain_.num_levels());
   levels_[env] = std::max(0, level);

@@ -1,5 +1,6 @@
 // The terrain curriculum: after an episode, promote a robot that walked more than half a tile,
-// demote one that walked less than half of |command| x episode length; robots promoted past the
+// demote one that walked less than terrain.demote_fraction (a half) of |command| x episode
+// length; robots promoted past the
 // top level go to a random level. Columns (terrain types) are fixed per env: env % num_types, or
 // interleaved in the ratios of terrain.type_shares.
 #pragma once
@@ -34,6 +35,7 @@ class TerrainCurriculum {
   const TerrainMap& terrain_;
   bool enabled_;
   int max_init_level_;
+  double demote_fraction_;
   std::vector<int> levels_, columns_;  // (num_envs)
 };
 

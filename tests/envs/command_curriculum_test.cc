@@ -244,6 +244,33 @@ TEST(TerrainCurriculum, PromoteDemotePastTheTop) {
   EXPECT_GE(cur.MeanLevel(), 0.0);
 }
 
+TEST(TerrainCurriculum, DemoteFractionSetsTheShareOfTheCommandedDistance) {
+  TerrainConfig c = Grid(4);
+  c.demote_fraction = 0.2;
+  const TerrainMap terrain(c);
+  TerrainCurriculum cur(terrain, c, 1);
+  Rng rng(3);
+  cur.SetLevel(0, 2);
+  // 0.3 m/s for 20 s asks for 6 m: 1.1 m is under a fifth of it (down), 1.3 m is not (stays;
+  // Isaac Lab's half would demote it). Both are under the 2 m that promote on a 4 m tile.
+  cur.Update(0, 1.3, 0.3, 20.0, &rng);
+  EXPECT_EQ(cur.level(0), 2);
+  cur.Update(0, 1.1, 0.3, 20.0, &rng);
+  EXPECT_EQ(cur.level(0), 1);
+  c.demote_fraction = 0.0;  // never demoted
+  TerrainCurriculum never(terrain, c, 1);
+  never.SetLevel(0, 2);
+  never.Update(0, 0.0, 1.0, 20.0, &rng);
+  EXPECT_EQ(never.level(0), 2);
+  c.demote_fraction = 1.5;
+  try {
+    TerrainCurriculum bad(terrain, c, 1);
+    ADD_FAILURE() << "demote_fraction 1.5 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "terrain.demote_fraction");
+  }
+}
+
 TEST(TerrainCurriculum, MeanLevel) {
   const TerrainConfig c = Grid(4);
   const TerrainMap terrain(c);
