@@ -45,6 +45,19 @@ RewardSetup G1Setup() {
   return setup;
 }
 
+// One 4 m tile of 15 cm stairs up (a 1 m platform in its centre), for the terms that read the
+// terrain.
+TerrainConfig StairsUpTile15cm() {
+  TerrainConfig tc;
+  tc.types = {"stairs_up"};
+  tc.num_levels = 1;
+  tc.tile_size = 4.0;
+  tc.border = 0.5;
+  tc.platform = 1.0;
+  tc.step_min = tc.step_max = 0.15;
+  return tc;
+}
+
 RobotState MakeState() {
   RobotState s;
   s.Allocate(kNumJoints);
@@ -443,15 +456,8 @@ TEST(RewardTerms, FeetStumbleCountsFeetPushedMoreSidewaysThanUp) {
 }
 
 TEST(RewardTerms, FeetEdgeCountsFeetInContactWhoseSoleStraddlesAStep) {
-  // One tile of 15 cm stairs up; a sole 14 cm long (the G1's heel to toe spheres) along x.
-  TerrainConfig tc;
-  tc.types = {"stairs_up"};
-  tc.num_levels = 1;
-  tc.tile_size = 4.0;
-  tc.border = 0.5;
-  tc.platform = 1.0;
-  tc.step_min = tc.step_max = 0.15;
-  const TerrainMap map(tc);
+  // A sole 14 cm long (the G1's heel to toe spheres) along x.
+  const TerrainMap map(StairsUpTile15cm());
   const Eigen::Vector2d centre = map.TileCenter(0, 0);
   double riser_x = 0.0;  // the first x right of the centre where the ground rises 14 cm in 6 cm
   for (double x = centre.x(); x < centre.x() + 1.8 && riser_x == 0.0; x += 0.01) {
@@ -518,15 +524,8 @@ TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerr
 }
 
 TEST(RewardTerms, FeetSwingHeightWithLookaheadMeasuresFromTheHighestTerrainAhead) {
-  // One tile of 15 cm stairs; find a riser along +x or -x through the tile centre.
-  TerrainConfig tc;
-  tc.types = {"stairs_up"};
-  tc.num_levels = 1;
-  tc.tile_size = 4.0;
-  tc.border = 0.5;
-  tc.platform = 1.0;
-  tc.step_min = tc.step_max = 0.15;
-  const TerrainMap map(tc);
+  // Find a riser along +x or -x through the tile centre.
+  const TerrainMap map(StairsUpTile15cm());
   const Eigen::Vector2d centre = map.TileCenter(0, 0);
   double edge_x = 0.0, dir = 0.0, low = 0.0, high = 0.0;
   for (double dx = 0.0; dx < 1.8 && dir == 0.0; dx += 0.01) {
