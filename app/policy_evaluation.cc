@@ -32,7 +32,7 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
   // Terrain height under each base over the last second, a ring per env: (window x n).
   const int window = std::max(1, static_cast<int>(std::lround(1.0 / env->step_dt())));
   Eigen::MatrixXd ground(window, n);
-  std::vector<int> live_steps(n, 0);
+  std::vector<int> live_steps(n, 1);  // entries written into the ring, the spawn's included
   std::vector<Eigen::Vector2d> spawn(n), last_xy(n);
   auto ground_under = [&](int i) {
     const Eigen::Vector3d& p = env->state(i).base_pos_w;
@@ -41,7 +41,6 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
   for (int i = 0; i < n; ++i) {
     spawn[i] = last_xy[i] = env->state(i).base_pos_w.head<2>();
     ground(0, i) = ground_under(i);
-    live_steps[i] = 1;
   }
   // The policy's heightmap against the ground truth, cell by cell, on every live step: what a
   // noisy or EDS source costs in the closed loop (0 for the ground-truth source).

@@ -1,8 +1,7 @@
 // The terrain curriculum: after an episode, promote a robot that walked more than half a tile,
 // demote one that walked less than terrain.demote_fraction (a half) of |command| x episode
-// length; robots promoted past the
-// top level go to a random level. Columns (terrain types) are fixed per env: env % num_types, or
-// interleaved in the ratios of terrain.type_shares.
+// length; robots promoted past the top level go to a random level. Columns (terrain types) are
+// fixed per env: env % num_types, or interleaved in the ratios of terrain.type_shares.
 #pragma once
 
 #include <vector>

@@ -92,7 +92,8 @@ std::unique_ptr<RewardTerm> MakeFeetStumble(const RewardTermConfig& c, const Rew
 // lower level, where a small slip rolls the foot off (stepping down) or the toe stands against
 // the riser (stepping up). The default 7 cm is above what a 0.4 slope or 8 cm rough ground puts
 // under the G1's sole and below a 15 cm riser or box edge: of 20000 random placements of its four
-// sole spheres (any yaw), none on those two, 40 % on 15 cm stairs and 12 % on 15 cm boxes do.
+// sole spheres (any yaw), none on those two, 40 % on 15 cm stairs and 12 % on 15 cm boxes do
+// (tests/envs/reward_terms_test.cc checks the three with 2000 placements each).
 std::unique_ptr<RewardTerm> MakeFeetEdge(const RewardTermConfig& c, const RewardSetup& setup) {
   TermParams p(c);
   const double drop = p.PositiveNumber("drop", 0.07);
@@ -102,7 +103,7 @@ std::unique_ptr<RewardTerm> MakeFeetEdge(const RewardTermConfig& c, const Reward
   return MakeLambdaTerm([drop, terrain](const RobotState& s) {
     double feet = 0.0;
     for (const FootState& f : s.feet) {
-      if (!f.in_contact || f.sole_points_w.cols() == 0) continue;
+      if (!f.in_contact) continue;
       double low = 1e9, high = -1e9;
       for (Eigen::Index k = 0; k < f.sole_points_w.cols(); ++k) {
         const double h = terrain->Height(f.sole_points_w(0, k), f.sole_points_w(1, k));

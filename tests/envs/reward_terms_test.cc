@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -503,6 +504,56 @@ TEST(RewardTerms, FeetEdgeCountsFeetInContactWhoseSoleStraddlesAStep) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.path(), "rewards.feet_edge.drop");
   }
+}
+
+// The default 7 cm drop against the terrains it must tell apart: the G1's four sole spheres
+// (heel -3.5 cm, toe +10.5 cm, +-2.5 cm sideways) at random places and yaws in one 8 m tile.
+TEST(RewardTerms, FeetEdgeDefaultDropSeparatesStepsFromRoughGroundAndSlopes) {
+  auto straddling_share = [](const TerrainConfig& tc) {
+    const TerrainMap map(tc);
+    RewardSetup setup = G1Setup();
+    setup.terrain = &map;
+    RewardTermConfig config;
+    config.name = "feet_edge";
+    config.weight = 1.0;
+    const auto term = RewardRegistry().at("feet_edge")(config, setup);
+    const Eigen::Vector2d centre = map.TileCenter(0, 0);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> offset(-3.5, 3.5), yaw(0.0, 2.0 * M_PI);
+    RobotState s = MakeState();
+    s.feet[0].in_contact = true;
+    s.feet[0].sole_points_w.resize(3, 4);
+    constexpr int kPlacements = 2000;
+    int edges = 0;
+    for (int n = 0; n < kPlacements; ++n) {
+      const double x = centre.x() + offset(rng), y = centre.y() + offset(rng), a = yaw(rng);
+      int k = 0;
+      for (const double fx : {-0.035, 0.105}) {
+        for (const double fy : {-0.025, 0.025}) {
+          const double px = x + fx * std::cos(a) - fy * std::sin(a);
+          const double py = y + fx * std::sin(a) + fy * std::cos(a);
+          s.feet[0].sole_points_w.col(k++) = Eigen::Vector3d(px, py, map.Height(px, py));
+        }
+      }
+      edges += static_cast<int>(term->Compute(s));
+    }
+    return static_cast<double>(edges) / kPlacements;
+  };
+  auto tile = [](const char* type) {
+    TerrainConfig tc;
+    tc.types = {type};
+    tc.num_levels = 1;
+    tc.curriculum = false;
+    tc.rough_min = tc.rough_max = 0.08;
+    tc.slope_rise_min = tc.slope_rise_max = 0.4;
+    tc.step_min = tc.step_max = 0.15;
+    tc.box_min = tc.box_max = 0.15;
+    return tc;
+  };
+  EXPECT_EQ(straddling_share(tile("rough")), 0.0);
+  EXPECT_EQ(straddling_share(tile("slope_up")), 0.0);
+  EXPECT_NEAR(straddling_share(tile("stairs_up")), 0.40, 0.05);
+  EXPECT_NEAR(straddling_share(tile("boxes")), 0.12, 0.04);
 }
 
 TEST(RewardTerms, FeetSwingHeightPenalizesSwingFeetAwayFromTheTargetAboveTheTerrain) {
