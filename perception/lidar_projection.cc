@@ -81,4 +81,8 @@ void RangeImageProjector::Project(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   }
 }
 
+double LidarLocatedRange(const SensorsConfig& sensors) {
+  return sensors.range_image.max_range + std::max(0.1, 10.0 * sensors.lidar_noise.range_std);
+}
+
 }  // namespace hmloco

@@ -56,4 +56,9 @@ class RangeImageProjector {
   NearestFill nearest_;
 };
 
+// How far the LiDAR locates its returns exactly for the range image (Lidar::Scan's
+// located_range): the image clips ranges at its max_range, so a return beyond only needs to
+// exist; ten range-noise sigmas more keep a noisy range from falling back under the clip.
+double LidarLocatedRange(const SensorsConfig& sensors);
+
 }  // namespace hmloco

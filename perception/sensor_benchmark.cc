@@ -12,7 +12,6 @@
 #include "envs/sensors/ray_caster.h"
 #include "envs/sensors/terrain_grid.h"
 #include "envs/terrain/terrain_map.h"
-#include "perception/dataset/frame_capture.h"
 #include "perception/lidar_projection.h"
 #include "perception/sensor_noise.h"
 

@@ -116,26 +116,26 @@ void WritePreview(const std::string& file, const std::string& dir, int frames) {
     const int episode = static_cast<int>(static_cast<int64_t>(k) * info.num_episodes / count);
     const int frame = reader.EpisodeLength(episode) / 2;
     reader.ReadSequence(episode, frame, 1, &batch);
-    std::vector<plot::ImageTile> tiles(4);
-    tiles[0].title = "depth (m)";
-    tiles[0].image = Eigen::Map<const RowMajor>(batch.depth.data(), l.depth_rows, l.depth_cols);
-    tiles[0].vmin = 0.0;
-    tiles[1].title = "LiDAR range (m)";
-    tiles[1].image = Eigen::Map<const RowMajor>(batch.range.data(), l.range_rows, l.range_cols);
-    tiles[1].vmin = 0.0;
-    tiles[1].pixel_aspect = 1.0;
-    tiles[2].title = "measured mask";
-    tiles[2].image =
-        Eigen::Map<const RowMajor>(batch.range_mask.data(), l.range_rows, l.range_cols);
-    tiles[2].colormap = &plot::Colormap::Gray();
-    tiles[2].vmin = 0.0;
-    tiles[2].vmax = 1.0;
-    tiles[2].pixel_aspect = 1.0;
-    tiles[3].title = "heightmap GT (m)";
-    tiles[3].image = plot::HeightmapImage(Eigen::VectorXf(batch.heightmap.col(0)), l.grid.nx,
-                                          l.grid.ny);
-    tiles[3].colormap = &plot::Colormap::Diverging();
-    tiles[3].symmetric = true;
+    // One tile per sensor image, then the ground-truth heightmap.
+    std::vector<plot::ImageTile> tiles;
+    for (const ImageChannel& c : l.images) {
+      plot::ImageTile& t = tiles.emplace_back();
+      t.title = c.name == kDepthImage       ? "depth (m)"
+                : c.name == kRangeImage     ? "LiDAR range (m)"
+                : c.name == kRangeMaskImage ? "measured mask"
+                                            : c.name;
+      t.image = Eigen::Map<const RowMajor>(batch.Image(c.name).data(), c.rows, c.cols);
+      t.vmin = 0.0;
+      if (c.type == PixelType::kUint8) {
+        t.colormap = &plot::Colormap::Gray();
+        t.vmax = 1.0;
+      }
+    }
+    plot::ImageTile& hm = tiles.emplace_back();
+    hm.title = "heightmap GT (m)";
+    hm.image = plot::HeightmapImage(Eigen::VectorXf(batch.heightmap.col(0)), l.grid.nx, l.grid.ny);
+    hm.colormap = &plot::Colormap::Diverging();
+    hm.symmetric = true;
     const int type = batch.terrain(0, 0), level = batch.terrain(1, 0);
     plot::ImageGridOptions options;
     options.title = "episode " + std::to_string(episode) + ", frame " + std::to_string(frame) +
@@ -144,7 +144,7 @@ void WritePreview(const std::string& file, const std::string& dir, int frames) {
                          ? info.terrain_types[type]
                          : std::to_string(type)) +
                     ", level " + std::to_string(level);
-    options.columns = 4;
+    options.columns = static_cast<int>(tiles.size());
     const std::string png = dir + "/frame_e" + std::to_string(episode) + "_f" +
                             std::to_string(frame) + ".png";
     plot::RenderImageGrid(tiles, options).SavePng(png);

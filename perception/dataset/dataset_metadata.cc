@@ -40,6 +40,9 @@ void WriteDatasetMetadata(H5::H5Object& file, const DatasetMetadata& metadata) {
                        "the LiDAR's range noise and dropped returns are applied before the "
                        "projection, as part of the sensor");
   WriteStringAttribute(file, "state_fields", kDatasetStateFields);
+  std::string images;
+  for (const ImageChannel& c : metadata.layout.images) images += (images.empty() ? "" : ",") + c.name;
+  WriteStringAttribute(file, "images", images);
   WriteGridShape(file, metadata.layout.grid);
   WriteDoubleAttribute(file, "grid_resolution", metadata.grid_resolution);
   WriteDoubleAttribute(file, "grid_length", metadata.grid_length);
@@ -54,6 +57,12 @@ DatasetMetadata ReadDatasetMetadata(const H5::H5Object& file, const std::string&
   m.sequence_length = static_cast<int>(ReadIntAttribute(file, "sequence_length", path));
   m.frame_rate = ReadDoubleAttribute(file, "frame_rate", path);
   m.layout.grid = ReadGridShape(file, path);
+  // Files written before the images were named hold the built-in sensors' three.
+  const std::vector<std::string> images =
+      HasAttribute(file, "images")
+          ? SplitCommas(ReadStringAttribute(file, "images", path))
+          : std::vector<std::string>{kDepthImage, kRangeImage, kRangeMaskImage};
+  for (const std::string& name : images) m.layout.images.push_back({name, 0, 0});
   m.grid_resolution = ReadDoubleAttribute(file, "grid_resolution", path);
   m.grid_length = ReadDoubleAttribute(file, "grid_length", path);
   m.grid_width = ReadDoubleAttribute(file, "grid_width", path);

@@ -28,12 +28,13 @@ struct DatasetMetadata {
   int terrain_levels = 1;
 };
 
-// Writes the metadata's root attributes (grid_nx / grid_ny from the layout; the image sizes are
-// the datasets' shapes).
+// Writes the metadata's root attributes (grid_nx / grid_ny from the layout, `images` the image
+// names in layout order; the image sizes and pixel types are the datasets' shapes and types).
 void WriteDatasetMetadata(H5::H5Object& file, const DatasetMetadata& metadata);
 
-// Reads them back; the layout's image sizes are left to the caller (from the datasets). Throws
-// std::runtime_error naming `path` and the attribute when one is missing.
+// Reads them back; the layout's images get their names only (a file without `images` holds the
+// built-in three: depth, range, range_mask), their sizes and types are left to the caller (from
+// the datasets). Throws std::runtime_error naming `path` and the attribute when one is missing.
 DatasetMetadata ReadDatasetMetadata(const H5::H5Object& file, const std::string& path);
 
 }  // namespace hmloco

@@ -41,18 +41,16 @@ DatasetReader::DatasetReader(const std::string& path) : path_(path) {
     in.num_frames = ReadIntAttribute(file_, "num_frames", path);
     in.interrupted = ReadIntAttribute(file_, "interrupted", path) != 0;
 
-    // Image sizes come from the datasets themselves.
-    depth_ = Open("depth", 3, {});
-    H5::DataSpace ds = depth_.getSpace();
-    hsize_t dims[3];
-    ds.getSimpleExtentDims(dims);
-    l.depth_rows = static_cast<int>(dims[1]);
-    l.depth_cols = static_cast<int>(dims[2]);
-    range_ = Open("range", 3, {});
-    range_.getSpace().getSimpleExtentDims(dims);
-    l.range_rows = static_cast<int>(dims[1]);
-    l.range_cols = static_cast<int>(dims[2]);
-    mask_ = Open("range_mask", 3, {hsize_t(l.range_rows), hsize_t(l.range_cols)});
+    // Image sizes and pixel types come from the datasets themselves.
+    for (ImageChannel& c : l.images) {
+      images_.push_back(Open(c.name, 3, {}));
+      hsize_t dims[3];
+      images_.back().getSpace().getSimpleExtentDims(dims);
+      c.rows = static_cast<int>(dims[1]);
+      c.cols = static_cast<int>(dims[2]);
+      c.type = images_.back().getDataType() == H5::PredType::STD_U8LE ? PixelType::kUint8
+                                                                      : PixelType::kFloat32;
+    }
     state_ = Open("state", 2, {15});
     heightmap_ = Open("heightmap", 3, {hsize_t(l.grid.ny), hsize_t(l.grid.nx)});
     terrain_ = Open("terrain", 2, {2});
@@ -161,11 +159,10 @@ void DatasetReader::ReadSequence(int episode, int start_frame, int length, Seque
                        " frames)");
   }
   const DatasetLayout& l = info_.layout;
-  if (out->length != length || out->depth.rows() != l.depth_size() ||
-      out->heightmap.rows() != l.grid_size()) {
-    out->depth.resize(l.depth_size(), length);
-    out->range.resize(l.range_size(), length);
-    out->range_mask.resize(l.range_size(), length);
+  if (out->length != length || out->heightmap.rows() != l.grid_size() ||
+      out->images.size() != l.images.size()) {
+    out->images.clear();
+    for (const ImageChannel& c : l.images) out->images[c.name].resize(c.size(), length);
     out->state.resize(15, length);
     out->heightmap.resize(l.grid_size(), length);
     out->terrain.resize(2, length);
@@ -174,12 +171,13 @@ void DatasetReader::ReadSequence(int episode, int start_frame, int length, Seque
   out->start_frame = start_frame;
   out->length = length;
   const int64_t row = first_row_[episode] + start_frame;
-  mask_scratch_.resize(static_cast<size_t>(l.range_size()) * length);
   try {
-    // A frame's row-major image is one contiguous column of the (pixels x length) matrix.
-    ReadRows(depth_, row, length, out->depth.data(), H5::PredType::NATIVE_FLOAT);
-    ReadRows(range_, row, length, out->range.data(), H5::PredType::NATIVE_FLOAT);
-    ReadRows(mask_, row, length, mask_scratch_.data(), H5::PredType::NATIVE_UINT8);
+    // A frame's row-major image is one contiguous column of the (pixels x length) matrix; HDF5
+    // converts a uint8 mask to float.
+    for (size_t i = 0; i < images_.size(); ++i) {
+      ReadRows(images_[i], row, length, out->images[l.images[i].name].data(),
+               H5::PredType::NATIVE_FLOAT);
+    }
     ReadRows(state_, row, length, out->state.data(), H5::PredType::NATIVE_FLOAT);
     ReadRows(heightmap_, row, length, out->heightmap.data(), H5::PredType::NATIVE_FLOAT);
     ReadRows(terrain_, row, length, out->terrain.data(), H5::PredType::NATIVE_INT);
@@ -187,10 +185,9 @@ void DatasetReader::ReadSequence(int episode, int start_frame, int length, Seque
     throw DatasetError(path_ + ": reading episode " + std::to_string(episode) + " failed (" +
                        nn::Hdf5FailureText(e) + ")");
   }
-  for (size_t i = 0; i < mask_scratch_.size(); ++i) out->range_mask.data()[i] = mask_scratch_[i];
-  const std::pair<const char*, const Eigen::MatrixXf*> fields[] = {
-      {"depth", &out->depth}, {"range", &out->range}, {"state", &out->state},
-      {"heightmap", &out->heightmap}};
+  std::vector<std::pair<std::string, const Eigen::MatrixXf*>> fields = {
+      {"state", &out->state}, {"heightmap", &out->heightmap}};
+  for (const auto& [name, image] : out->images) fields.emplace_back(name, &image);
   for (const auto& [field, m] : fields) {
     if (m->allFinite()) continue;
     for (int f = 0; f < m->cols(); ++f) {
@@ -203,6 +200,14 @@ void DatasetReader::ReadSequence(int episode, int start_frame, int length, Seque
                          std::to_string(k) + "); re-record the dataset");
     }
   }
+}
+
+const Eigen::MatrixXf& SequenceBatch::Image(const std::string& name) const {
+  const auto it = images.find(name);
+  if (it != images.end()) return it->second;
+  std::string known;
+  for (const auto& [key, image] : images) known += (known.empty() ? "" : ", ") + key;
+  throw DatasetError("the dataset has no image '" + name + "' (it has: " + known + ")");
 }
 
 std::string DatasetReader::InterruptionNote() const {

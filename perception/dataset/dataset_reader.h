@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,12 +38,14 @@ struct DatasetInfo : DatasetMetadata {
 // grid order (iy * nx + ix).
 struct SequenceBatch {
   int episode = -1, start_frame = 0, length = 0;
-  Eigen::MatrixXf depth;       // (depth_rows * depth_cols x length) metres, clean
-  Eigen::MatrixXf range;       // (range_rows * range_cols x length) metres
-  Eigen::MatrixXf range_mask;  // (range_rows * range_cols x length) 1 = measured, 0 = filled
+  // By name (DatasetLayout::images), each (rows * cols x length): "depth" metres, clean;
+  // "range" metres; "range_mask" 1 = measured, 0 = filled.
+  std::map<std::string, Eigen::MatrixXf> images;
   Eigen::MatrixXf state;       // (15 x length) state_features.h
   Eigen::MatrixXf heightmap;   // (num_points x length) metres
   Eigen::MatrixXi terrain;     // (2 x length) type (column), level
+  // Throws DatasetError naming the image when the dataset has none of that name.
+  const Eigen::MatrixXf& Image(const std::string& name) const;
 };
 
 struct SequenceWindow {
@@ -80,8 +83,8 @@ class DatasetReader {
   DatasetInfo info_;
   EpisodeSplit split_;
   std::vector<int64_t> first_row_;  // (num_episodes + 1) row of each episode's first frame
-  H5::DataSet depth_, range_, mask_, state_, heightmap_, terrain_;
-  std::vector<uint8_t> mask_scratch_;  // (range_size * length)
+  std::vector<H5::DataSet> images_;  // (info_.layout.images)
+  H5::DataSet state_, heightmap_, terrain_;
 };
 
 // Uniform over all windows of `length` frames that lie within one episode of a split (an episode

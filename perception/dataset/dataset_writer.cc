@@ -14,7 +14,8 @@ namespace hmloco {
 struct DatasetWriter::Impl {
   explicit Impl(const std::string& path) : file(path, H5F_ACC_TRUNC) {}
   H5::H5File file;
-  H5::DataSet depth, range, mask, state, heightmap, terrain, episode, frame;
+  std::vector<H5::DataSet> images;  // (layout.images)
+  H5::DataSet state, heightmap, terrain, episode, frame;
 };
 
 namespace {
@@ -80,10 +81,11 @@ DatasetWriter::DatasetWriter(const std::string& path, const DatasetMetadata& met
     const auto f32 = H5::PredType::IEEE_F32LE;
     const auto i32 = H5::PredType::STD_I32LE;
     const auto u8 = H5::PredType::STD_U8LE;
-    const hsize_t dr = l.depth_rows, dc = l.depth_cols, rr = l.range_rows, rc = l.range_cols;
-    impl_->depth = CreateExtendible(f, "depth", f32, {dr, dc}, cf, level);
-    impl_->range = CreateExtendible(f, "range", f32, {rr, rc}, cf, level);
-    impl_->mask = CreateExtendible(f, "range_mask", u8, {rr, rc}, cf, level);
+    for (const ImageChannel& c : l.images) {
+      const H5::DataType& type = c.type == PixelType::kUint8 ? u8 : f32;
+      impl_->images.push_back(
+          CreateExtendible(f, c.name, type, {hsize_t(c.rows), hsize_t(c.cols)}, cf, level));
+    }
     impl_->state = CreateExtendible(f, "state", f32, {15}, small, level);
     impl_->heightmap = CreateExtendible(f, "heightmap", f32,
                                         {hsize_t(l.grid.ny), hsize_t(l.grid.nx)}, small, level);
@@ -112,8 +114,10 @@ DatasetWriter::~DatasetWriter() { CloseQuietly(); }
 // destructors); the file's complete attribute stays 0.
 void DatasetWriter::CloseQuietly() {
   if (!impl_) return;
-  for (H5::DataSet* ds : {&impl_->depth, &impl_->range, &impl_->mask, &impl_->state,
-                          &impl_->heightmap, &impl_->terrain, &impl_->episode, &impl_->frame}) {
+  std::vector<H5::DataSet*> datasets = {&impl_->state, &impl_->heightmap, &impl_->terrain,
+                                         &impl_->episode, &impl_->frame};
+  for (H5::DataSet& ds : impl_->images) datasets.push_back(&ds);
+  for (H5::DataSet* ds : datasets) {
     try {
       ds->close();
     } catch (const H5::Exception&) {
@@ -133,17 +137,18 @@ void DatasetWriter::CloseQuietly() {
 int DatasetWriter::AppendEpisode(const EpisodeBuffer& e) {
   if (!impl_) throw std::runtime_error(path_ + ": AppendEpisode after Finish or a failed write");
   const DatasetLayout& l = metadata_.layout;
-  if (e.layout.depth_size() != l.depth_size() || e.layout.range_size() != l.range_size() ||
-      e.layout.grid_size() != l.grid_size()) {
+  if (e.layout.images != l.images || e.layout.grid != l.grid) {
     throw std::runtime_error(path_ + ": episode layout differs from the file's");
   }
   const int n = e.frames;
   const int id = num_episodes_;
   if (static_cast<int>(ids_.size()) < n) ids_.resize(n);
   try {
-    AppendRows(impl_->depth, num_frames_, n, e.depth.data(), H5::PredType::NATIVE_FLOAT);
-    AppendRows(impl_->range, num_frames_, n, e.range.data(), H5::PredType::NATIVE_FLOAT);
-    AppendRows(impl_->mask, num_frames_, n, e.mask.data(), H5::PredType::NATIVE_UINT8);
+    // Images are float in memory; HDF5 converts a mask's 0 / 1 to the file's uint8.
+    for (size_t i = 0; i < impl_->images.size(); ++i) {
+      AppendRows(impl_->images[i], num_frames_, n, e.images[i].data(),
+                 H5::PredType::NATIVE_FLOAT);
+    }
     AppendRows(impl_->state, num_frames_, n, e.state.data(), H5::PredType::NATIVE_FLOAT);
     AppendRows(impl_->heightmap, num_frames_, n, e.heightmap.data(), H5::PredType::NATIVE_FLOAT);
     AppendRows(impl_->terrain, num_frames_, n, e.terrain.data(), H5::PredType::NATIVE_INT32);

@@ -9,39 +9,26 @@ namespace hmloco {
 DatasetLayout MakeDatasetLayout(const SensorsConfig& sensors, const HeightmapConfig& heightmap) {
   const HeightmapGrid grid = HeightmapGrid::FromConfig(heightmap);
   DatasetLayout l;
-  l.depth_rows = sensors.depth.height;
-  l.depth_cols = sensors.depth.width;
-  l.range_rows = sensors.range_image.height;
-  l.range_cols = sensors.range_image.width;
+  l.images = FrameSensorImages(sensors);
   l.grid.nx = grid.nx;
   l.grid.ny = grid.ny;
   return l;
-}
-
-double LidarLocatedRange(const SensorsConfig& sensors) {
-  return sensors.range_image.max_range + std::max(0.1, 10.0 * sensors.lidar_noise.range_std);
 }
 
 FrameCapture::FrameCapture(const mjModel* m, std::shared_ptr<const TerrainGrid> grid,
                            const SensorsConfig& sensors, const TerrainMap& terrain,
                            const HeightmapConfig& heightmap, uint64_t seed)
     : layout_(MakeDatasetLayout(sensors, heightmap)),
-      camera_(m, grid, sensors.depth),
-      lidar_(m, grid, [&] {
-        LidarConfig c = sensors.lidar;
-        c.seed = sensors.lidar.seed + static_cast<unsigned>(seed);
-        return c;
-      }()),
-      lidar_noise_(sensors.lidar_noise),
-      projector_(sensors.range_image),
       terrain_(terrain),
       grid_(HeightmapGrid::FromConfig(heightmap)),
-      heightmap_config_(heightmap),
-      rng_(seed),
-      lidar_located_range_(LidarLocatedRange(sensors)) {
-  ValidateLidarNoiseConfig(sensors.lidar_noise);
-  depth_.setZero(layout_.depth_rows, layout_.depth_cols);
-  points_.setZero(3, lidar_.points_per_frame());
+      heightmap_config_(heightmap) {
+  const FrameSensorContext context{m, grid, &sensors, seed};
+  first_image_.push_back(0);
+  for (const auto& [name, entry] : FrameSensorRegistry()) {
+    sensors_.push_back(entry.make(context));
+    first_image_.push_back(first_image_.back() + static_cast<int>(entry.images(sensors).size()));
+  }
+  outputs_.resize(layout_.images.size());
   heights_.setZero(grid_.num_points());
 }
 
@@ -52,22 +39,8 @@ void FrameCapture::Capture(const mjData* d, const BaseKinematics& base, EpisodeB
     buffer->start_pos = base.pos_w;
     buffer->start_yaw = YawOf(base.quat_w);
   }
-  camera_.Render(d, &depth_);
-  float* depth = buffer->depth.data() + static_cast<size_t>(k) * l.depth_size();
-  for (int r = 0; r < l.depth_rows; ++r) {
-    for (int c = 0; c < l.depth_cols; ++c) depth[r * l.depth_cols + c] = depth_(r, c);
-  }
-  const int count = lidar_.Scan(d, lidar_frame_++, &points_, lidar_located_range_);
-  const int kept = lidar_noise_.Apply(rng_, &points_, count);
-  projector_.Project(points_, kept, lidar_.projection_from_sensor());
-  float* range = buffer->range.data() + static_cast<size_t>(k) * l.range_size();
-  uint8_t* mask = buffer->mask.data() + static_cast<size_t>(k) * l.range_size();
-  for (int r = 0; r < l.range_rows; ++r) {
-    for (int c = 0; c < l.range_cols; ++c) {
-      range[r * l.range_cols + c] = projector_.range()(r, c);
-      mask[r * l.range_cols + c] = projector_.mask()(r, c);
-    }
-  }
+  for (size_t i = 0; i < outputs_.size(); ++i) outputs_[i] = buffer->image_frame(int(i), k);
+  for (size_t s = 0; s < sensors_.size(); ++s) sensors_[s]->Capture(d, &outputs_[first_image_[s]]);
   ComputeStateFeatures(base, buffer->start_pos, buffer->start_yaw,
                        buffer->state.data() + static_cast<size_t>(k) * 15);
   SampleGroundTruthHeightmap(terrain_, grid_, heightmap_config_, base.pos_w, YawOf(base.quat_w),

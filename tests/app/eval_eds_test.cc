@@ -25,6 +25,7 @@
 #include "perception/eds/eds_inference.h"
 #include "perception/eds/eds_model.h"
 #include "perception/eds/evaluation/eds_evaluator.h"
+#include "tests/perception/builtin_layout.h"
 
 namespace hmloco::eds {
 namespace {
@@ -37,16 +38,7 @@ std::string TempPath(const std::string& name) {
       .string();
 }
 
-DatasetLayout TinyLayout() {
-  DatasetLayout l;
-  l.depth_rows = 12;
-  l.depth_cols = 16;
-  l.range_rows = 8;
-  l.range_cols = 20;
-  l.grid.nx = 4;
-  l.grid.ny = 3;
-  return l;
-}
+DatasetLayout TinyLayout() { return BuiltinLayout(12, 16, 8, 20, 4, 3); }
 
 const std::vector<int> kLengths = {7, 5, 7, 3, 6, 7};
 
@@ -68,10 +60,11 @@ void WriteTinyDataset(const std::string& path, const DatasetLayout& l) {
   for (size_t e = 0; e < kLengths.size(); ++e) {
     b.Clear();
     for (int f = 0; f < kLengths[e]; ++f) {
-      for (int i = 0; i < l.depth_size(); ++i) b.depth[f * l.depth_size() + i] = 0.5f + u(rng);
-      for (int i = 0; i < l.range_size(); ++i) {
-        b.range[f * l.range_size() + i] = 0.3f + 2.0f * u(rng);
-        b.mask[f * l.range_size() + i] = u(rng) < 0.8f;
+      const int depth_size = l.Image(kDepthImage).size(), range_size = l.Image(kRangeImage).size();
+      for (int i = 0; i < depth_size; ++i) b.image(kDepthImage)[f * depth_size + i] = 0.5f + u(rng);
+      for (int i = 0; i < range_size; ++i) {
+        b.image(kRangeImage)[f * range_size + i] = 0.3f + 2.0f * u(rng);
+        b.image(kRangeMaskImage)[f * range_size + i] = u(rng) < 0.8f;
       }
       for (int i = 0; i < 15; ++i) b.state[f * 15 + i] = u(rng) - 0.5f;
       const int step_ix = static_cast<int>(u(rng) * 4);
@@ -93,11 +86,12 @@ void WriteTinyDataset(const std::string& path, const DatasetLayout& l) {
 
 EdsConfig TinyConfig(const DatasetLayout& l) {
   EdsConfig c;
-  c.depth = {.name = "depth", .raw_channels = 1, .raw_height = l.depth_rows,
-             .raw_width = l.depth_cols, .downsample = 2, .input_offset = 1.0,
+  const ImageChannel &depth = l.Image(kDepthImage), &range = l.Image(kRangeImage);
+  c.depth = {.name = "depth", .raw_channels = 1, .raw_height = depth.rows,
+             .raw_width = depth.cols, .downsample = 2, .input_offset = 1.0,
              .input_scale = 0.5, .conv_channels = {2, 3, 4, 4}, .latent_dim = 6};
-  c.lidar = {.name = "lidar", .raw_channels = 2, .raw_height = l.range_rows,
-             .raw_width = l.range_cols, .circular_width = true, .input_offset = 1.3,
+  c.lidar = {.name = "lidar", .raw_channels = 2, .raw_height = range.rows,
+             .raw_width = range.cols, .circular_width = true, .input_offset = 1.3,
              .input_scale = 1.0, .conv_channels = {2, 3, 3, 4}, .latent_dim = 5};
   c.grid.nx = l.grid.nx;
   c.grid.ny = l.grid.ny;
@@ -142,9 +136,9 @@ HandMetrics ByHand(const std::string& model_file, const std::string& dataset,
     reader.ReadSequence(e, 0, reader.EpisodeLength(e), &s);
     inference.ResetAll();
     for (int f = 0; f < s.length; ++f) {
-      Matrix depth = s.depth.col(f);
+      Matrix depth = s.Image(kDepthImage).col(f);
       Matrix lidar(c.lidar.raw_dim(), 1);
-      lidar << s.range.col(f), s.range_mask.col(f);
+      lidar << s.Image(kRangeImage).col(f), s.Image(kRangeMaskImage).col(f);
       const Matrix pred = inference.Step(&depth, &lidar, Matrix(s.state.col(f)));
       const Eigen::VectorXd err =
           (pred.col(0) - s.heightmap.col(f)).cast<double>() * 100.0;
@@ -234,7 +228,7 @@ TEST(EvalEds, MismatchesNameTheFilesAndTheField) {
 
   // Depth images of another size.
   DatasetLayout big = TinyLayout();
-  big.depth_rows = 16;
+  big.images[big.ImageIndex(kDepthImage)].rows = 16;
   const std::string big_model = TempPath("big.h5");
   EdsModel(TinyConfig(big), 1).Save(big_model);
   error = ErrorOf(big_model, fx.dataset);

@@ -25,6 +25,7 @@
 #include "perception/dataset/scripted_walk.h"
 #include "perception/dataset/state_features.h"
 #include "tests/envs/env_test_config.h"
+#include "tests/perception/builtin_layout.h"
 #include "tests/test_support.h"
 
 namespace hmloco {
@@ -36,16 +37,7 @@ std::string TempFile(const std::string& name) {
       .string();
 }
 
-DatasetLayout SmallLayout() {
-  DatasetLayout l;
-  l.depth_rows = 3;
-  l.depth_cols = 4;
-  l.range_rows = 2;
-  l.range_cols = 5;
-  l.grid.nx = 3;
-  l.grid.ny = 2;
-  return l;
-}
+DatasetLayout SmallLayout() { return BuiltinLayout(3, 4, 2, 5, 3, 2); }
 
 DatasetMetadata SmallMetadata() {
   DatasetMetadata m;
@@ -65,10 +57,11 @@ void FillEpisode(int e, int frames, EpisodeBuffer* b) {
   const DatasetLayout& l = b->layout;
   b->Clear();
   for (int f = 0; f < frames; ++f) {
-    for (int i = 0; i < l.depth_size(); ++i) b->depth[f * l.depth_size() + i] = Value(0, e, f, i);
-    for (int i = 0; i < l.range_size(); ++i) {
-      b->range[f * l.range_size() + i] = Value(1, e, f, i);
-      b->mask[f * l.range_size() + i] = static_cast<uint8_t>((e + f + i) % 2);
+    const int depth_size = l.Image(kDepthImage).size(), range_size = l.Image(kRangeImage).size();
+    for (int i = 0; i < depth_size; ++i) b->image(kDepthImage)[f * depth_size + i] = Value(0, e, f, i);
+    for (int i = 0; i < range_size; ++i) {
+      b->image(kRangeImage)[f * range_size + i] = Value(1, e, f, i);
+      b->image(kRangeMaskImage)[f * range_size + i] = static_cast<float>((e + f + i) % 2);
     }
     for (int i = 0; i < 15; ++i) b->state[f * 15 + i] = Value(2, e, f, i);
     for (int i = 0; i < l.grid_size(); ++i) b->heightmap[f * l.grid_size() + i] = Value(3, e, f, i);
@@ -107,10 +100,7 @@ TEST(DatasetFile, RoundTripReturnsTheWrittenFramesInOrder) {
   const DatasetInfo& info = reader.info();
   EXPECT_EQ(info.num_episodes, 4);
   EXPECT_EQ(info.num_frames, 22);
-  EXPECT_EQ(info.layout.depth_rows, 3);
-  EXPECT_EQ(info.layout.depth_cols, 4);
-  EXPECT_EQ(info.layout.range_rows, 2);
-  EXPECT_EQ(info.layout.range_cols, 5);
+  EXPECT_EQ(info.layout.images, SmallLayout().images);  // names, sizes and pixel types
   EXPECT_EQ(info.layout.grid.nx, 3);
   EXPECT_EQ(info.layout.grid.ny, 2);
   EXPECT_EQ(info.frame_rate, 10.0);
@@ -126,14 +116,14 @@ TEST(DatasetFile, RoundTripReturnsTheWrittenFramesInOrder) {
       const int len = std::min(3, lengths[e] - start);
       reader.ReadSequence(e, start, len, &batch);
       ASSERT_EQ(batch.length, len);
-      ASSERT_EQ(batch.depth.rows(), 12);
+      ASSERT_EQ(batch.Image(kDepthImage).rows(), 12);
       ASSERT_EQ(batch.heightmap.rows(), 6);
       for (int t = 0; t < len; ++t) {
         const int f = start + t;
-        for (int i = 0; i < 12; ++i) ASSERT_EQ(batch.depth(i, t), Value(0, e, f, i));
+        for (int i = 0; i < 12; ++i) ASSERT_EQ(batch.Image(kDepthImage)(i, t), Value(0, e, f, i));
         for (int i = 0; i < 10; ++i) {
-          ASSERT_EQ(batch.range(i, t), Value(1, e, f, i));
-          ASSERT_EQ(batch.range_mask(i, t), static_cast<float>((e + f + i) % 2));
+          ASSERT_EQ(batch.Image(kRangeImage)(i, t), Value(1, e, f, i));
+          ASSERT_EQ(batch.Image(kRangeMaskImage)(i, t), static_cast<float>((e + f + i) % 2));
         }
         for (int i = 0; i < 15; ++i) ASSERT_EQ(batch.state(i, t), Value(2, e, f, i));
         for (int i = 0; i < 6; ++i) ASSERT_EQ(batch.heightmap(i, t), Value(3, e, f, i));
@@ -294,6 +284,23 @@ TEST(DatasetFile, WrongVersionAndMissingDatasetAreRefusedByName) {
   EXPECT_NE(ErrorOf(path).find("incomplete"), std::string::npos);
   std::filesystem::remove(path);
   EXPECT_NE(ErrorOf(path).find(path), std::string::npos);  // no file at all
+}
+
+TEST(DatasetFile, AFileWithoutImageNamesHoldsTheBuiltInThree) {
+  // Files written before the `images` attribute existed (every dataset of earlier releases).
+  const std::string path = TempFile("unnamed_images.h5");
+  WriteSmallFile(path, {5, 7});
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    ASSERT_EQ(ReadStringAttribute(f, "images", path), "depth,range,range_mask");
+    f.removeAttr("images");
+  }
+  DatasetReader reader(path);
+  EXPECT_EQ(reader.info().layout.images, SmallLayout().images);
+  SequenceBatch batch;
+  reader.ReadSequence(1, 0, 7, &batch);
+  EXPECT_EQ(batch.Image(kRangeMaskImage)(3, 6), static_cast<float>((1 + 6 + 3) % 2));
+  std::filesystem::remove(path);
 }
 
 TEST(SequenceSampler, WindowsLieInsideEpisodesOfTheSplitAndCoverThemAll) {
@@ -508,10 +515,7 @@ TEST(DatasetRecorder, TinyRecordingHasConsistentFramesAndState) {
   DatasetReader reader(path);
   const DatasetInfo& info = reader.info();
   EXPECT_EQ(info.num_frames, 20);
-  EXPECT_EQ(info.layout.depth_rows, 24);
-  EXPECT_EQ(info.layout.depth_cols, 32);
-  EXPECT_EQ(info.layout.range_rows, 40);
-  EXPECT_EQ(info.layout.range_cols, 276);
+  EXPECT_EQ(info.layout.images, BuiltinLayout(24, 32, 40, 276, 15, 11).images);
   EXPECT_EQ(info.layout.grid.nx, 15);
   EXPECT_EQ(info.layout.grid.ny, 11);
   EXPECT_NE(info.sensors_config.find("\"points_per_frame\": 3000"), std::string::npos);
@@ -525,12 +529,13 @@ TEST(DatasetRecorder, TinyRecordingHasConsistentFramesAndState) {
       EXPECT_NEAR(c0.norm(), 1.0, 1e-5);
       EXPECT_NEAR(c1.norm(), 1.0, 1e-5);
       EXPECT_NEAR(c0.dot(c1), 0.0, 1e-5);
-      EXPECT_GE(batch.depth.col(t).minCoeff(), 0.0f);
-      EXPECT_LE(batch.depth.col(t).maxCoeff(), sensors.depth.max_range + 1e-5);
-      EXPECT_GT((batch.depth.col(t).array() < sensors.depth.max_range).count(), 100);  // ground
-      EXPECT_GE(batch.range.col(t).minCoeff(), sensors.range_image.min_range - 1e-5);
-      EXPECT_LE(batch.range.col(t).maxCoeff(), sensors.range_image.max_range + 1e-5);
-      EXPECT_GT(batch.range_mask.col(t).sum(), 100.0f);  // many measured pixels
+      const auto depth = batch.Image(kDepthImage).col(t), range = batch.Image(kRangeImage).col(t);
+      EXPECT_GE(depth.minCoeff(), 0.0f);
+      EXPECT_LE(depth.maxCoeff(), sensors.depth.max_range + 1e-5);
+      EXPECT_GT((depth.array() < sensors.depth.max_range).count(), 100);  // ground
+      EXPECT_GE(range.minCoeff(), sensors.range_image.min_range - 1e-5);
+      EXPECT_LE(range.maxCoeff(), sensors.range_image.max_range + 1e-5);
+      EXPECT_GT(batch.Image(kRangeMaskImage).col(t).sum(), 100.0f);  // many measured pixels
       EXPECT_TRUE(batch.heightmap.col(t).allFinite());
       // Walking at 0.75 m over the ground: the heightmap (height - base + 0.78) is near 0.03.
       EXPECT_LT(std::abs(batch.heightmap.col(t).mean() - 0.03), 0.6);

@@ -28,6 +28,7 @@
 #include "perception/eds/source/sensor_frame_batch.h"
 #include "perception/sensor_noise.h"
 #include "tests/envs/env_test_config.h"
+#include "tests/perception/tiny_sensors.h"
 
 namespace hmloco::eds {
 namespace {
@@ -36,17 +37,6 @@ std::string TempFile(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
           ("hmloco_eds_source_test_" + std::to_string(getpid()) + "_" + name))
       .string();
-}
-
-// 16 x 12 depth, 24 x 8 range image from 1500 LiDAR rays: frames in well under a millisecond.
-SensorsConfig TinySensors() {
-  SensorsConfig s;
-  s.depth.width = 16;
-  s.depth.height = 12;
-  s.lidar.points_per_frame = 1500;
-  s.range_image.width = 24;
-  s.range_image.height = 8;
-  return s;
 }
 
 // A 5 x 3 heightmap grid (0.28 x 0.14 m at 0.07 m), 3 envs, short episodes (13 control steps,
@@ -163,35 +153,36 @@ TEST_F(EdsSourceTest, FramesAreTheDatasetsFramesOptionallyWithCameraNoise) {
     buffer.Allocate(capture.layout(), 2);
     capture.Capture(env.data(e), base, &buffer);
     capture.Capture(env.data(e), moved, &buffer);
-    const DatasetLayout& l = capture.layout();
-    Eigen::MatrixXf depth(l.depth_rows, l.depth_cols);
-    for (int r = 0; r < l.depth_rows; ++r) {
-      for (int c = 0; c < l.depth_cols; ++c) {
-        depth(r, c) = buffer.depth[l.depth_size() + r * l.depth_cols + c];
+    const ImageChannel& d = capture.layout().Image(kDepthImage);
+    const int range_size = capture.layout().Image(kRangeImage).size();
+    Eigen::MatrixXf depth(d.rows, d.cols);
+    for (int r = 0; r < d.rows; ++r) {
+      for (int c = 0; c < d.cols; ++c) {
+        depth(r, c) = buffer.image(kDepthImage)[d.size() + r * d.cols + c];
       }
     }
     const Eigen::MatrixXf clean = depth;
     if (noise) {
       // The camera's noise on both images from env e's stream (the batch noised the first too).
       Rng depth_rng(MixSeed(seed + e, kDepthNoiseStream));
-      DepthNoiseModel model(sensors.depth_noise, l.depth_rows, l.depth_cols,
-                            sensors.depth.max_range);
-      Eigen::MatrixXf first(l.depth_rows, l.depth_cols);
-      for (int r = 0; r < l.depth_rows; ++r) {
-        for (int c = 0; c < l.depth_cols; ++c) first(r, c) = buffer.depth[r * l.depth_cols + c];
+      DepthNoiseModel model(sensors.depth_noise, d.rows, d.cols, sensors.depth.max_range);
+      Eigen::MatrixXf first(d.rows, d.cols);
+      for (int r = 0; r < d.rows; ++r) {
+        for (int c = 0; c < d.cols; ++c) first(r, c) = buffer.image(kDepthImage)[r * d.cols + c];
       }
       model.Apply(depth_rng, &first);
       model.Apply(depth_rng, &depth);
     }
-    for (int r = 0; r < l.depth_rows; ++r) {
-      for (int c = 0; c < l.depth_cols; ++c) {
-        ASSERT_EQ(batch.depth()(r * l.depth_cols + c, e), depth(r, c)) << r << " " << c;
+    for (int r = 0; r < d.rows; ++r) {
+      for (int c = 0; c < d.cols; ++c) {
+        ASSERT_EQ(batch.depth()(r * d.cols + c, e), depth(r, c)) << r << " " << c;
       }
     }
     EXPECT_EQ(noise, depth != clean);
-    for (int i = 0; i < l.range_size(); ++i) {
-      ASSERT_EQ(batch.lidar()(i, e), buffer.range[l.range_size() + i]) << i;
-      ASSERT_EQ(batch.lidar()(l.range_size() + i, e), buffer.mask[l.range_size() + i]) << i;
+    for (int i = 0; i < range_size; ++i) {
+      ASSERT_EQ(batch.lidar()(i, e), buffer.image(kRangeImage)[range_size + i]) << i;
+      ASSERT_EQ(batch.lidar()(range_size + i, e), buffer.image(kRangeMaskImage)[range_size + i])
+          << i;
     }
     for (int i = 0; i < kDatasetStateDim; ++i) {
       EXPECT_EQ(batch.state()(i, e), buffer.state[kDatasetStateDim + i]) << i;

@@ -20,6 +20,7 @@
 #include "perception/eds/training/edge_loss.h"
 #include "perception/eds/training/eds_trainer.h"
 #include "perception/eds/training/image_corruption.h"
+#include "tests/perception/builtin_layout.h"
 
 namespace hmloco::eds {
 namespace {
@@ -33,16 +34,7 @@ fs::path TempDir(const std::string& name) {
   return dir;
 }
 
-DatasetLayout TinyLayout() {
-  DatasetLayout l;
-  l.depth_rows = 12;
-  l.depth_cols = 16;
-  l.range_rows = 8;
-  l.range_cols = 24;
-  l.grid.nx = 5;
-  l.grid.ny = 4;
-  return l;
-}
+DatasetLayout TinyLayout() { return BuiltinLayout(12, 16, 8, 24, 5, 4); }
 
 // Smooth, learnable frames: every array is a function of a per-frame phase.
 void WriteTinyDataset(const std::string& path, int episodes, int frames) {
@@ -60,17 +52,18 @@ void WriteTinyDataset(const std::string& path, int episodes, int frames) {
     b.Clear();
     for (int f = 0; f < frames; ++f) {
       const double phase = 0.3 * f + 0.7 * e;
-      for (int y = 0; y < l.depth_rows; ++y) {
-        for (int x = 0; x < l.depth_cols; ++x) {
-          b.depth[f * l.depth_size() + y * l.depth_cols + x] =
+      const ImageChannel &depth = l.Image(kDepthImage), &range = l.Image(kRangeImage);
+      for (int y = 0; y < depth.rows; ++y) {
+        for (int x = 0; x < depth.cols; ++x) {
+          b.image(kDepthImage)[f * depth.size() + y * depth.cols + x] =
               static_cast<float>(1.2 + 0.4 * std::sin(0.5 * x + phase) + 0.02 * y);
         }
       }
-      for (int y = 0; y < l.range_rows; ++y) {
-        for (int x = 0; x < l.range_cols; ++x) {
-          const int i = f * l.range_size() + y * l.range_cols + x;
-          b.range[i] = static_cast<float>(1.5 + 0.3 * std::cos(0.25 * x + phase));
-          b.mask[i] = static_cast<uint8_t>((x + y) % 5 != 0);
+      for (int y = 0; y < range.rows; ++y) {
+        for (int x = 0; x < range.cols; ++x) {
+          const int i = f * range.size() + y * range.cols + x;
+          b.image(kRangeImage)[i] = static_cast<float>(1.5 + 0.3 * std::cos(0.25 * x + phase));
+          b.image(kRangeMaskImage)[i] = static_cast<float>((x + y) % 5 != 0);
         }
       }
       for (int i = 0; i < 15; ++i) b.state[f * 15 + i] = static_cast<float>(std::sin(phase + i));

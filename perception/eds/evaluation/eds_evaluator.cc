@@ -7,6 +7,7 @@
 
 #include "perception/dataset/state_features.h"
 #include "perception/eds/eds_inference.h"
+#include "perception/eds/modality_images.h"
 
 namespace hmloco::eds {
 namespace {
@@ -15,23 +16,43 @@ constexpr int kChunkFrames = 32;  // frames read per slot at a time (bounded mem
 
 std::string Size(int a, int b) { return std::to_string(a) + " x " + std::to_string(b); }
 
-// Image sizes of a used modality against the dataset's image dataset `name`.
-void CheckModality(const ModalityConfig& m, const std::string& encoder, int rows, int cols,
-                   int max_channels, const std::string& name, const std::string& model_file,
-                   const std::string& dataset_file) {
-  if (rows <= 0 || cols <= 0) {
-    throw std::runtime_error(model_file + ": the model uses " + m.name + " (" + encoder +
-                             ") but dataset " + dataset_file + " has no '" + name +
-                             "' images");
+// A used modality's input against the dataset's images (modality_images.h): each of its
+// raw_channels images present, of the encoder's size.
+void CheckModality(const ModalityConfig& m, const std::string& encoder, const DatasetLayout& l,
+                   const std::string& model_file, const std::string& dataset_file) {
+  const std::vector<std::string> images = ModalityImages(m.name);
+  if (m.raw_channels > static_cast<int>(images.size())) {
+    throw std::runtime_error(model_file + ": " + encoder + " expects " +
+                             std::to_string(m.raw_channels) + " channels, the " + m.name +
+                             " input has at most " + std::to_string(images.size()));
   }
-  if (m.raw_height != rows || m.raw_width != cols || m.raw_channels > max_channels) {
-    throw std::runtime_error(
-        model_file + ": " + encoder + " expects " + std::to_string(m.raw_channels) + " x " +
-        Size(m.raw_height, m.raw_width) + " images (raw_channels x raw_height x raw_width), " +
-        "dataset " + dataset_file + ": dataset '" + name + "' has " + Size(rows, cols) +
-        " per frame" + (max_channels > 1 ? " (and at most " + std::to_string(max_channels) +
-                                               " channels with range_mask)"
-                                         : ""));
+  for (int ch = 0; ch < m.raw_channels; ++ch) {
+    const std::string& name = images[ch];
+    const int i = l.ImageIndex(name);
+    if (i < 0) {
+      throw std::runtime_error(model_file + ": the model uses " + m.name + " (" + encoder +
+                               ") but dataset " + dataset_file + " has no '" + name +
+                               "' images");
+    }
+    const ImageChannel& image = l.images[i];
+    if (m.raw_height != image.rows || m.raw_width != image.cols) {
+      throw std::runtime_error(model_file + ": " + encoder + " expects " +
+                               std::to_string(m.raw_channels) + " x " +
+                               Size(m.raw_height, m.raw_width) +
+                               " images (raw_channels x raw_height x raw_width), dataset " +
+                               dataset_file + ": dataset '" + name + "' has " +
+                               Size(image.rows, image.cols) + " per frame");
+    }
+  }
+}
+
+// Column `frame` of the modality's images, stacked channel by channel into `out`.
+void StackFrame(const ModalityConfig& m, const SequenceBatch& batch, int frame,
+                Eigen::Ref<Eigen::VectorXf> out) {
+  const std::vector<std::string> images = ModalityImages(m.name);
+  const Eigen::Index hw = static_cast<Eigen::Index>(m.raw_height) * m.raw_width;
+  for (int ch = 0; ch < m.raw_channels; ++ch) {
+    out.segment(ch * hw, hw) = batch.Image(images[ch]).col(frame);
   }
 }
 
@@ -70,14 +91,8 @@ void CheckModelMatchesDataset(const EdsConfig& c, const std::string& model_file,
                              ", dataset " + data + ": dataset 'state' has " +
                              std::to_string(kDatasetStateDim) + " features");
   }
-  if (c.use_depth) {
-    CheckModality(c.depth, "depth_encoder", l.depth_rows, l.depth_cols, 1, "depth", model_file,
-                  data);
-  }
-  if (c.use_lidar) {
-    CheckModality(c.lidar, "lidar_encoder", l.range_rows, l.range_cols, 2, "range", model_file,
-                  data);
-  }
+  if (c.use_depth) CheckModality(c.depth, "depth_encoder", l, model_file, data);
+  if (c.use_lidar) CheckModality(c.lidar, "lidar_encoder", l, model_file, data);
 }
 
 EdsEvaluation EvaluateEds(const std::string& model_file, const std::string& dataset_file,
@@ -117,9 +132,7 @@ EdsEvaluation EvaluateEds(std::unique_ptr<EdsModel> model, const std::string& mo
   const int num_slots =
       std::clamp(options.batch_episodes, 1, std::max(1, static_cast<int>(episodes.size())));
   EdsInference inference(std::move(model), num_slots);
-  const DatasetLayout& l = info.layout;
   const int lidar_rows = config.lidar.raw_dim();
-  const bool lidar_mask = config.lidar.raw_channels == 2;
   Matrix depth, lidar, state;  // (raw_dim x slots), (15 x slots): this step's inputs
   if (config.use_depth) depth.setZero(config.depth.raw_dim(), num_slots);
   if (config.use_lidar) lidar.setZero(lidar_rows, num_slots);
@@ -156,11 +169,8 @@ EdsEvaluation EvaluateEds(std::unique_ptr<EdsModel> model, const std::string& mo
       reset[b] = s.episode >= 0 && s.frame == 0;
       if (s.episode < 0) continue;  // idle at the tail: last inputs stay, output ignored
       const int c = s.frame - s.chunk_start;
-      if (config.use_depth) depth.col(b) = s.data.depth.col(c);
-      if (config.use_lidar) {
-        lidar.col(b).head(l.range_size()) = s.data.range.col(c);
-        if (lidar_mask) lidar.col(b).tail(l.range_size()) = s.data.range_mask.col(c);
-      }
+      if (config.use_depth) StackFrame(config.depth, s.data, c, depth.col(b));
+      if (config.use_lidar) StackFrame(config.lidar, s.data, c, lidar.col(b));
       state.col(b) = s.data.state.col(c);
     }
     const Matrix& pred = inference.Step(config.use_depth ? &depth : nullptr,

@@ -4,6 +4,7 @@
 
 #include "envs/sensors/terrain_grid.h"
 #include "envs/terrain/uniform_rng.h"
+#include "perception/eds/modality_images.h"
 
 namespace hmloco::eds {
 
@@ -11,7 +12,6 @@ SensorFrameBatch::SensorFrameBatch(const mjModel* m, const SensorsConfig& sensor
                                    const TerrainMap& terrain, const HeightmapConfig& heightmap,
                                    int num_envs, uint64_t seed, bool lidar_mask, bool depth_noise)
     : layout_(MakeDatasetLayout(sensors, heightmap)),
-      lidar_mask_(lidar_mask),
       depth_noise_on_(depth_noise) {
   ValidateDepthNoiseConfig(sensors.depth_noise);
   const std::string& terrain_name = sensors.depth.rays.terrain_geom;
@@ -22,17 +22,24 @@ SensorFrameBatch::SensorFrameBatch(const mjModel* m, const SensorsConfig& sensor
   // One ray-marching grid of the terrain, shared read-only by every env's sensors.
   auto grid = std::make_shared<const TerrainGrid>(m, terrain_geom);
   const DatasetLayout& l = layout_;
+  depth_image_ = l.ImageIndex(kDepthImage);
+  for (const std::string& name : ModalityImages("lidar")) {
+    if (static_cast<int>(lidar_images_.size()) < (lidar_mask ? 2 : 1)) {
+      lidar_images_.push_back(l.ImageIndex(name));
+    }
+  }
   for (int e = 0; e < num_envs; ++e) {
     captures_.push_back(
         std::make_unique<FrameCapture>(m, grid, sensors, terrain, heightmap, seed + e));
     buffers_.emplace_back();
     buffers_.back().Allocate(l, 2);
-    depth_noise_.emplace_back(sensors.depth_noise, l.depth_rows, l.depth_cols,
-                              sensors.depth.max_range);
+    depth_noise_.emplace_back(sensors.depth_noise, l.images[depth_image_].rows,
+                              l.images[depth_image_].cols, sensors.depth.max_range);
     depth_rng_.emplace_back(MixSeed(seed + e, kDepthNoiseStream));
   }
-  depth_.setZero(l.depth_size(), num_envs);
-  lidar_.setZero((lidar_mask ? 2 : 1) * l.range_size(), num_envs);
+  depth_.setZero(l.images[depth_image_].size(), num_envs);
+  lidar_.setZero(static_cast<int>(lidar_images_.size()) * l.images[lidar_images_[0]].size(),
+                 num_envs);
   state_.setZero(kDatasetStateDim, num_envs);
 }
 
@@ -44,19 +51,16 @@ void SensorFrameBatch::Capture(int env, const mjData* d, const BaseKinematics& b
   captures_[env]->Capture(d, base, &buffer);
 
   // Depth: the buffer's row-major clean image (-> the camera's noise) -> column env (row-major).
-  const float* clean = buffer.depth.data() + static_cast<size_t>(slot) * l.depth_size();
+  const int depth_size = l.images[depth_image_].size();
+  const float* clean = buffer.image_frame(depth_image_, slot);
   float* depth = depth_.col(env).data();
-  std::copy(clean, clean + l.depth_size(), depth);
+  std::copy(clean, clean + depth_size, depth);
   if (depth_noise_on_) depth_noise_[env].ApplyRowMajor(depth_rng_[env], depth);
-
-  const size_t range_offset = static_cast<size_t>(slot) * l.range_size();
+  // LiDAR: the range image, then (with the mask channel) its mask.
   float* lidar = lidar_.col(env).data();
-  const float* range = buffer.range.data() + range_offset;
-  std::copy(range, range + l.range_size(), lidar);
-  if (lidar_mask_) {
-    const uint8_t* mask = buffer.mask.data() + range_offset;
-    float* out = lidar + l.range_size();
-    for (int i = 0; i < l.range_size(); ++i) out[i] = static_cast<float>(mask[i]);
+  for (int i : lidar_images_) {
+    const float* image = buffer.image_frame(i, slot);
+    lidar = std::copy(image, image + l.images[i].size(), lidar);
   }
   const float* state = buffer.state.data() + static_cast<size_t>(slot) * kDatasetStateDim;
   std::copy(state, state + kDatasetStateDim, state_.col(env).data());

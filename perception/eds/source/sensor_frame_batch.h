@@ -60,7 +60,8 @@ class SensorFrameBatch {
 
  private:
   DatasetLayout layout_;
-  bool lidar_mask_ = false;
+  int depth_image_ = -1;           // layout_.images index of the depth image
+  std::vector<int> lidar_images_;  // layout_.images indices of the LiDAR input's channels
   bool depth_noise_on_ = false;
   std::vector<std::unique_ptr<FrameCapture>> captures_;  // (num_envs)
   std::vector<EpisodeBuffer> buffers_;                   // (num_envs) 2 frames each

@@ -6,6 +6,7 @@
 
 #include "envs/config_error.h"
 #include "perception/eds/image_preprocess.h"
+#include "perception/eds/modality_images.h"
 #include "perception/eds/training/image_corruption.h"
 #include "perception/eds/training/train_clock.h"
 #include "policy/nn/adam.h"
@@ -37,30 +38,27 @@ ModalityConfig AutoencoderModality(const AutoencoderTrainConfig& config, const s
   if (name == "depth") {
     m = config.depth;
     m.raw_channels = 1;
-    m.raw_height = layout.depth_rows;
-    m.raw_width = layout.depth_cols;
   } else if (name == "lidar") {
     m = config.lidar;
     m.raw_channels = config.lidar_mask_channel ? 2 : 1;
-    m.raw_height = layout.range_rows;
-    m.raw_width = layout.range_cols;
   } else {
     throw ConfigError("autoencoder.modality", "must be depth or lidar, got '" + name + "'");
   }
+  const ImageChannel& image = ModalityImage(layout, name);
+  m.raw_height = image.rows;
+  m.raw_width = image.cols;
   m.name = name;
   m.Validate("autoencoder." + name);
   return m;
 }
 
 void RawFrames(const ModalityConfig& modality, const SequenceBatch& batch, nn::Matrix* out) {
-  if (modality.name == "depth") {
-    *out = batch.depth;
-    return;
+  const std::vector<std::string> images = ModalityImages(modality.name);
+  const Eigen::Index hw = modality.raw_height * modality.raw_width;
+  out->resize(modality.raw_dim(), batch.length);
+  for (int c = 0; c < modality.raw_channels; ++c) {
+    out->middleRows(c * hw, hw) = batch.Image(images.at(c));
   }
-  const Eigen::Index hw = batch.range.rows();
-  out->resize(modality.raw_dim(), batch.range.cols());
-  out->topRows(hw) = batch.range;
-  if (modality.raw_channels == 2) out->middleRows(hw, hw) = batch.range_mask;
 }
 
 AutoencoderTrainer::AutoencoderTrainer(DatasetReader& reader, const std::string& name,

@@ -9,6 +9,7 @@
 #include "perception/dataset/state_features.h"
 #include "perception/eds/conv_autoencoder.h"
 #include "perception/eds/image_preprocess.h"
+#include "perception/eds/modality_images.h"
 #include "perception/eds/training/autoencoder_trainer.h"
 #include "perception/eds/training/edge_loss.h"
 #include "perception/eds/training/train_clock.h"
@@ -24,8 +25,8 @@ namespace {
 ModalityConfig CheckedModality(const ConvAutoencoder& ae, const std::string& name,
                                const std::string& file, const DatasetLayout& layout) {
   const ModalityConfig& m = ae.config();
-  const int rows = name == "depth" ? layout.depth_rows : layout.range_rows;
-  const int cols = name == "depth" ? layout.depth_cols : layout.range_cols;
+  const ImageChannel& image = ModalityImage(layout, name);
+  const int rows = image.rows, cols = image.cols;
   if (m.name != name) {
     throw std::runtime_error(file + ": is a " + m.name + " autoencoder, expected " + name);
   }
@@ -154,8 +155,9 @@ void EdsTrainer::ReadSplit(DatasetSplit split, const std::vector<ConvEncoder*>& 
   out->latents.resize(latent_total, encoders.empty() ? 0 : out->copies * out->frames);
   std::unique_ptr<DepthNoiseModel> noise;
   if (noisy_copies > 0) {
-    noise = std::make_unique<DepthNoiseModel>(inputs_.depth_noise, layout.depth_rows,
-                                              layout.depth_cols, inputs_.depth_max_range);
+    const ImageChannel& depth = layout.Image(kDepthImage);
+    noise = std::make_unique<DepthNoiseModel>(inputs_.depth_noise, depth.rows, depth.cols,
+                                              inputs_.depth_max_range);
   }
   nn::Matrix raw, noisy, net;
   for (int e : episodes) {
