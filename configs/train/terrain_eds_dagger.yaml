@@ -2,7 +2,8 @@
 # loop"): the policy's heightmap is the EDS's prediction from the simulated depth camera and LiDAR
 # (10 Hz frames, the prediction held between them); the critic keeps the exact heightmap_gt. The
 # EDS is the DAgger round-2 reconstructor (trained on what the stage-6 walker saw while walking
-# on round 1's EDS), rebuilt by
+# on round 1's EDS; assets/perception/eds_terrain_walk_dagger2.h5 is runs/closed-loop/eds-dagger2's
+# model, copied), rebuilt bit-exactly by
 #   TERRAIN_COLUMNS=5 DAGGER_SAMPLES="8000 16000" EDS_MODELS=policy SUITES=gt \
 #     scripts/closed_loop_results.sh assets/policies/terrain_walk_stage6.h5 runs/closed-loop 20
 # and the run is
@@ -13,7 +14,7 @@ defaults: [terrain_stage7_stumble10.yaml]
 
 heightmap:
   source: eds
-  eds_model: runs/closed-loop/eds-dagger2/eds_model.h5
+  eds_model: assets/perception/eds_terrain_walk_dagger2.h5
 
 runner:
   name: terrain_eds_dagger
