@@ -39,7 +39,9 @@ void FrameCapture::Capture(const mjData* d, const BaseKinematics& base, EpisodeB
     buffer->start_pos = base.pos_w;
     buffer->start_yaw = YawOf(base.quat_w);
   }
-  for (size_t i = 0; i < outputs_.size(); ++i) outputs_[i] = buffer->image_frame(int(i), k);
+  for (size_t i = 0; i < outputs_.size(); ++i) {
+    outputs_[i] = buffer->image_frame(static_cast<int>(i), k);
+  }
   for (size_t s = 0; s < sensors_.size(); ++s) sensors_[s]->Capture(d, &outputs_[first_image_[s]]);
   ComputeStateFeatures(base, buffer->start_pos, buffer->start_yaw,
                        buffer->state.data() + static_cast<size_t>(k) * 15);

@@ -23,10 +23,9 @@ SensorFrameBatch::SensorFrameBatch(const mjModel* m, const SensorsConfig& sensor
   auto grid = std::make_shared<const TerrainGrid>(m, terrain_geom);
   const DatasetLayout& l = layout_;
   depth_image_ = l.ImageIndex(kDepthImage);
-  for (const std::string& name : ModalityImages("lidar")) {
-    if (static_cast<int>(lidar_images_.size()) < (lidar_mask ? 2 : 1)) {
-      lidar_images_.push_back(l.ImageIndex(name));
-    }
+  const std::vector<std::string> lidar_images = ModalityImages("lidar");  // range, mask
+  for (int c = 0; c < (lidar_mask ? 2 : 1); ++c) {
+    lidar_images_.push_back(l.ImageIndex(lidar_images[c]));
   }
   for (int e = 0; e < num_envs; ++e) {
     captures_.push_back(
