@@ -26,6 +26,7 @@
 #include "app/video/video_writer.h"
 #include "envs/heightmap/heightmap_source.h"
 #include "envs/render/rollout_renderer.h"
+#include "policy/nn/random.h"
 #include "rl/checkpoint.h"
 
 namespace hmloco::app {
@@ -127,8 +128,7 @@ void RunRender(const RenderOptions& o) {
   std::vector<double> truth(grid.num_points());  // (num_points)
   std::vector<HeightmapLayer> layers;
   Eigen::MatrixXf random_actions(env->action_dim(), 1);  // (action_dim x 1)
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
+  std::mt19937_64 rng(o.seed);  // drawn through nn::Uniform: the same actions with any std library
 
   double step_s = 0, render_s = 0, encode_s = 0;
   int episodes_started = 0;
@@ -141,7 +141,9 @@ void RunRender(const RenderOptions& o) {
       if (policy) {
         env->Step(policy->ActInference(env->policy_obs()));
       } else {
-        for (int i = 0; i < random_actions.rows(); ++i) random_actions(i, 0) = uniform(rng);
+        for (int i = 0; i < random_actions.rows(); ++i) {
+          random_actions(i, 0) = static_cast<float>(nn::Uniform(-1.0, 1.0, rng));
+        }
         env->Step(random_actions);
       }
       reset |= env->dones()[0] > 0;

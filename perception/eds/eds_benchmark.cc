@@ -17,6 +17,7 @@
 #include "perception/eds/eds_model.h"
 #include "policy/nn/adam.h"
 #include "policy/nn/loss.h"
+#include "policy/nn/random.h"
 
 namespace hmloco::eds {
 namespace {
@@ -53,9 +54,10 @@ Timing TimeBest(F&& f, int repeats, int blocks) {
 }
 
 Matrix Uniform(int rows, int cols, double lo, double hi, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(lo, hi);
   Matrix m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<nn::Scalar>(u(rng));
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    m.data()[i] = static_cast<nn::Scalar>(nn::Uniform(lo, hi, rng));
+  }
   return m;
 }
 

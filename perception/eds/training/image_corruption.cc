@@ -9,6 +9,9 @@ namespace hmloco::eds {
 int64_t CorruptImages(const ModalityConfig& modality, const CorruptionConfig& config,
                       std::mt19937_64& rng, nn::Matrix* frames) {
   const int h = modality.raw_height, w = modality.raw_width, hw = h * w;
+  // std:: distributions, unlike the rest of the code base (policy/nn/random.h): their streams are
+  // libstdc++'s (Debian 12's, the supported toolchain), and every documented EDS result was
+  // trained on them, so replacing them would make those results irreproducible.
   std::normal_distribution<double> noise(0.0, config.noise_std > 0 ? config.noise_std : 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<int> rect_count(1, config.occlusion_max_rects);
