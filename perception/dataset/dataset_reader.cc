@@ -51,7 +51,7 @@ DatasetReader::DatasetReader(const std::string& path) : path_(path) {
       c.type = images_.back().getDataType() == H5::PredType::STD_U8LE ? PixelType::kUint8
                                                                       : PixelType::kFloat32;
     }
-    state_ = Open("state", 2, {15});
+    state_ = Open("state", 2, {kDatasetStateDim});
     heightmap_ = Open("heightmap", 3, {hsize_t(l.grid.ny), hsize_t(l.grid.nx)});
     terrain_ = Open("terrain", 2, {2});
     H5::DataSet episode = Open("episode", 1, {});
@@ -163,7 +163,7 @@ void DatasetReader::ReadSequence(int episode, int start_frame, int length, Seque
       out->images.size() != l.images.size()) {
     out->images.clear();
     for (const ImageChannel& c : l.images) out->images[c.name].resize(c.size(), length);
-    out->state.resize(15, length);
+    out->state.resize(kDatasetStateDim, length);
     out->heightmap.resize(l.grid_size(), length);
     out->terrain.resize(2, length);
   }

@@ -41,7 +41,7 @@ struct SequenceBatch {
   // By name (DatasetLayout::images), each (rows * cols x length): "depth" metres, clean;
   // "range" metres; "range_mask" 1 = measured, 0 = filled.
   std::map<std::string, Eigen::MatrixXf> images;
-  Eigen::MatrixXf state;       // (15 x length) state_features.h
+  Eigen::MatrixXf state;       // (kDatasetStateDim x length) state_features.h
   Eigen::MatrixXf heightmap;   // (num_points x length) metres
   Eigen::MatrixXi terrain;     // (2 x length) type (column), level
   // Throws DatasetError naming the image when the dataset has none of that name.

@@ -86,7 +86,7 @@ DatasetWriter::DatasetWriter(const std::string& path, const DatasetMetadata& met
       impl_->images.push_back(
           CreateExtendible(f, c.name, type, {hsize_t(c.rows), hsize_t(c.cols)}, cf, level));
     }
-    impl_->state = CreateExtendible(f, "state", f32, {15}, small, level);
+    impl_->state = CreateExtendible(f, "state", f32, {kDatasetStateDim}, small, level);
     impl_->heightmap = CreateExtendible(f, "heightmap", f32,
                                         {hsize_t(l.grid.ny), hsize_t(l.grid.nx)}, small, level);
     impl_->terrain = CreateExtendible(f, "terrain", i32, {2}, small, level);

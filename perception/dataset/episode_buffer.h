@@ -12,6 +12,7 @@
 
 #include "envs/heightmap/grid_shape.h"
 #include "perception/dataset/image_channel.h"
+#include "perception/dataset/state_features.h"
 
 namespace hmloco {
 
@@ -63,7 +64,7 @@ struct EpisodeBuffer {
   Eigen::Vector3d start_pos = Eigen::Vector3d::Zero();
   double start_yaw = 0.0;
   std::vector<std::vector<float>> images;  // (layout.images) each (capacity x rows x cols)
-  std::vector<float> state;                // (capacity x 15) see state_features.h
+  std::vector<float> state;                // (capacity x kDatasetStateDim) state_features.h
   std::vector<float> heightmap;            // (capacity x grid.ny x grid.nx) metres
   std::vector<int32_t> terrain;            // (capacity x 2) terrain type (column) and level
 };
@@ -76,7 +77,7 @@ inline void EpisodeBuffer::Allocate(const DatasetLayout& l, int cap) {
   for (size_t i = 0; i < l.images.size(); ++i) {
     images[i].assign(static_cast<size_t>(cap) * l.images[i].size(), 0.0f);
   }
-  state.assign(static_cast<size_t>(cap) * 15, 0.0f);
+  state.assign(static_cast<size_t>(cap) * kDatasetStateDim, 0.0f);
   heightmap.assign(static_cast<size_t>(cap) * l.grid_size(), 0.0f);
   terrain.assign(static_cast<size_t>(cap) * 2, 0);
 }

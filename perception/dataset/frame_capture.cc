@@ -44,7 +44,7 @@ void FrameCapture::Capture(const mjData* d, const BaseKinematics& base, EpisodeB
   }
   for (size_t s = 0; s < sensors_.size(); ++s) sensors_[s]->Capture(d, &outputs_[first_image_[s]]);
   ComputeStateFeatures(base, buffer->start_pos, buffer->start_yaw,
-                       buffer->state.data() + static_cast<size_t>(k) * 15);
+                       buffer->state.data() + static_cast<size_t>(k) * kDatasetStateDim);
   SampleGroundTruthHeightmap(terrain_, grid_, heightmap_config_, base.pos_w, YawOf(base.quat_w),
                              heights_.data());
   float* hm = buffer->heightmap.data() + static_cast<size_t>(k) * l.grid_size();
