@@ -95,6 +95,10 @@ struct HeightmapConfig {
   // EDS model file for source: eds (written by hmloco train-eds; relative to the working
   // directory). Its grid must be this grid, its image sizes the sensors' (perception/eds/source).
   std::string eds_model;
+  // Source eds: the share of the envs whose heightmap is the EDS's (the first
+  // round(share * num_envs)); the others read the ground truth. Below 1 for closed-loop training
+  // that keeps the exact heights in view; evaluations use 1.
+  double eds_env_share = 1.0;
 };
 
 struct CommandConfig {

@@ -60,7 +60,8 @@ if [ -z "${SUITES_ONLY:-}" ]; then
     round=$((round + 1))
     [ -f "$OUT/dataset_policy_eds$round.h5" ] || "$HMLOCO" dataset \
       --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" \
-      --set heightmap.source=eds --set heightmap.eds_model="$OUT/$previous/eds_model.h5"
+      --set heightmap.source=eds --set heightmap.eds_env_share=1 \
+      --set heightmap.eds_model="$OUT/$previous/eds_model.h5"
     train "dagger$round" "policy_eds$round"
     previous=eds-dagger$round
   done
@@ -74,7 +75,7 @@ suite() {  # name [--set ...]
   [ -f "$OUT/$TAG-$name/flat_tiles/eval.json" ] ||
     scripts/terrain_eval.sh "$POLICY" "$OUT/$TAG-$name" "$EPISODES" "$@" > /dev/null
 }
-eds=(--set heightmap.source=eds)
+eds=(--set heightmap.source=eds --set heightmap.eds_env_share=1)
 # Every source is set in full: a policy trained on another source keeps it in its config.
 suite gt --set heightmap.source=ground_truth
 suite noisy2cm --set heightmap.source=noisy --set heightmap.noise.std=0.02 \

@@ -69,6 +69,9 @@ void RunEval(const EvalOptions& o) {
       {"heightmap_source", eval.heightmap_source},
       {"observation_noise", config.env.policy_obs.noise},
   };
+  if (config.env.heightmap.source == "eds") {
+    result["eds_env_share"] = config.env.heightmap.eds_env_share;
+  }
   if (eval.heightmap_cells > 0) {
     result["heightmap_mae_cm"] = Round(100.0 * eval.heightmap_abs_sum / eval.heightmap_cells);
     result["heightmap_bias_cm"] = Round(100.0 * eval.heightmap_sum / eval.heightmap_cells);
@@ -117,6 +120,13 @@ void RunEval(const EvalOptions& o) {
                config.env.policy_obs.noise ? "on" : "off",
                config.env.policy_obs.noise ? "false" : "true",
                config.env.policy_obs.noise ? "without it" : "with it");
+  // A policy fine-tuned with part of its envs on the EDS keeps that share in its config.
+  if (config.env.heightmap.source == "eds" && config.env.heightmap.eds_env_share < 1.0) {
+    spdlog::warn("heightmap.eds_env_share {} (the training's): only that share of the episodes "
+                 "read the EDS, the others the ground truth; --set heightmap.eds_env_share=1 "
+                 "to evaluate every episode on the EDS",
+                 config.env.heightmap.eds_env_share);
+  }
   spdlog::info("eval: {}", run.File("eval.json"));
 }
 

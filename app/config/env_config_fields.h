@@ -104,6 +104,8 @@ void Fields(V& v, HeightmapConfig& c) {
           "value = terrain height - base height + base_offset (m)");
   v.Field("eds_model", &c.eds_model, Any{},
           "EDS model file for source eds (hmloco train-eds), or 'random'");
+  v.Field("eds_env_share", &c.eds_env_share, Range{0.0, 1.0},
+          "source eds: share of the envs (the first ones) on the EDS, the rest on the ground truth");
   v.Check("eds_model", [&c]() -> std::string {
     if (!c.enabled || c.source != "eds" || !c.eds_model.empty()) return "";
     return "source 'eds' needs a model file (written by hmloco train-eds), or 'random' to time an "

@@ -325,6 +325,36 @@ TEST_F(EdsSourceTest, VecEnvWithEdsSourceSteps) {
   EXPECT_FALSE(env.heightmap().isApprox(env.heightmap_ground_truth()));
 }
 
+// heightmap.eds_env_share: the first round(share * num_envs) envs read what they read with share 1,
+// the others the ground truth.
+TEST_F(EdsSourceTest, AShareBelowOnePutsTheFirstEnvsOnTheEdsAndTheRestOnTheGroundTruth) {
+  RegisterCapturingEds(settings_);
+  const EnvConfig full_config = Config();
+  EnvConfig mixed_config = full_config;
+  mixed_config.heightmap.eds_env_share = 0.6;  // 3 envs -> 2 on the EDS
+  VecEnv full(full_config);
+  VecEnv mixed(mixed_config);
+  ASSERT_EQ(g_source->eds_envs(), 2);
+  full.Reset();
+  mixed.Reset();
+  Rng rng(17);
+  int compared = 0;
+  for (int t = 0; t < 23; ++t) {
+    const Eigen::MatrixXf a = RandomActions(full.action_dim(), full.num_envs(), rng) * 0.3f;
+    full.Step(a);
+    mixed.Step(a);
+    for (int e = 0; e < 2; ++e) {
+      // The same frames and model, another batch width: equal up to the GEMM's summation order.
+      ASSERT_LT((mixed.heightmap().col(e) - full.heightmap().col(e)).cwiseAbs().maxCoeff(), 1e-5)
+          << "step " << t << " env " << e;
+      compared += !full.heightmap().col(e).isZero();
+    }
+    ASSERT_TRUE(mixed.heightmap().col(2) == mixed.heightmap_ground_truth().col(2)) << t;
+    ASSERT_FALSE(full.heightmap().col(2) == full.heightmap_ground_truth().col(2)) << t;
+  }
+  EXPECT_GT(compared, 20);
+}
+
 void ExpectConfigError(const EnvConfig& config, const std::string& path,
                        const std::vector<std::string>& parts) {
   try {

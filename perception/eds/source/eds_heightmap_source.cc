@@ -110,9 +110,12 @@ EdsHeightmapSource::EdsHeightmapSource(const HeightmapContext& context,
   CheckModel(model->config(), *context_.grid, *context_.config, settings_.sensors,
              "model '" + model_name_ + "'");
   steps_per_frame_ = ControlStepsPerFrame(settings_.frame_rate, context_.step_dt);
-  inference_ = std::make_unique<EdsInference>(std::move(model), context_.num_envs);
+  eds_envs_ = std::clamp(static_cast<int>(std::lround(context_.config->eds_env_share *
+                                                      context_.num_envs)),
+                         1, std::max(1, context_.num_envs));
+  inference_ = std::make_unique<EdsInference>(std::move(model), eds_envs_);
   frames_ = std::make_unique<SensorFrameBatch>(
-      context_.model, settings_.sensors, *context_.terrain, *context_.config, context_.num_envs,
+      context_.model, settings_.sensors, *context_.terrain, *context_.config, eds_envs_,
       MixSeed(context_.seed, kEdsSensorStream), inference_->config().lidar.raw_channels == 2,
       settings_.sensors.depth_noise.closed_loop);
 }
@@ -121,7 +124,7 @@ void EdsHeightmapSource::Allocate(const HeightmapContext& context) {
   context_ = context;
   const int n = context_.num_envs;
   reset_.assign(n, 1);  // every env starts an episode at its first frame
-  step_reset_.assign(n, 0);
+  step_reset_.assign(eds_envs_, 0);  // the flags of the EDS envs only
   frame_z_.assign(n, 0.0);
   computes_ = frames_run_ = 0;
   // One step on the (zero) frame buffers sizes every layer's workspace, so no frame allocates.
@@ -137,7 +140,7 @@ void EdsHeightmapSource::RunFrame() {
   // Sensor cost varies with the terrain in view: dynamic scheduling. Each env draws from its own
   // streams, so the frames do not depend on the thread count.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, context_.threads))
-  for (int env = 0; env < context_.num_envs; ++env) {
+  for (int env = 0; env < eds_envs_; ++env) {
     if (reset_[env]) frames_->StartEpisode(env);
     const RobotState& s = states[env];
     frames_->Capture(env, data[env],
@@ -160,6 +163,11 @@ void EdsHeightmapSource::Compute(Eigen::Ref<Eigen::MatrixXd> out) {
   const int np = static_cast<int>(pred.rows());
   for (int env = 0; env < context_.num_envs; ++env) {
     double* o = out.col(env).data();
+    if (env >= eds_envs_) {  // eds_env_share < 1: the exact heights
+      SampleGroundTruthHeightmap(*context_.terrain, *context_.grid, *context_.config,
+                                 states[env].base_pos_w, states[env].base_yaw, o);
+      continue;
+    }
     if (reset_[env]) {  // reset since the last frame: the EDS's start value
       std::fill(o, o + np, 0.0);
       continue;

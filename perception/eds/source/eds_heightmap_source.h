@@ -24,6 +24,11 @@
 // terrain heights in the world z, i.e. out = clip(pred + z_frame - z_now), so the vertical
 // reference stays the current base height as for the ground truth (horizontal and yaw motion
 // since the frame, up to ~8 cm at 1 m/s, is not compensated).
+//
+// heightmap.eds_env_share < 1 puts only the first round(share * num_envs) envs (at least one) on
+// the EDS; the others read SampleGroundTruthHeightmap, so a closed-loop training keeps exact
+// heights in view (and pays the sensors for the EDS envs only). Env e's frames do not depend on
+// the share: an EDS env reads what it reads with share 1.
 #pragma once
 
 #include <cstdint>
@@ -66,6 +71,9 @@ class EdsHeightmapSource : public HeightmapSource {
   void Compute(Eigen::Ref<Eigen::MatrixXd> out) override;
 
   int steps_per_frame() const { return steps_per_frame_; }
+  // Envs [0, eds_envs()) read the EDS, the others the ground truth (heightmap.eds_env_share:
+  // round(share * num_envs), at least one).
+  int eds_envs() const { return eds_envs_; }
   // The inputs and outputs of the last frame (tests, render): frames(), the EDS's raw prediction
   // (num_points x E, metres) and each env's base z at that frame.
   const SensorFrameBatch& frames() const { return *frames_; }
@@ -82,9 +90,10 @@ class EdsHeightmapSource : public HeightmapSource {
   std::unique_ptr<EdsInference> inference_;
   std::unique_ptr<SensorFrameBatch> frames_;
   int steps_per_frame_ = 1;
+  int eds_envs_ = 0;  // envs [0, eds_envs_) on the EDS; frames() and inference() hold only these
   long computes_ = 0, frames_run_ = 0;
   std::vector<uint8_t> reset_;       // (num_envs) set by Reset, consumed by the next frame
-  std::vector<uint8_t> step_reset_;  // (num_envs) the flags given to this frame's Step
+  std::vector<uint8_t> step_reset_;  // (eds_envs_) the flags given to this frame's Step
   std::vector<double> frame_z_;      // (num_envs) base z (m) at the last frame
 };
 
