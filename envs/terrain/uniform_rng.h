@@ -1,6 +1,8 @@
 // std::mt19937_64 (its output sequence is fixed by the C++ standard) with hand-written uniform and
 // normal draws: std:: distributions differ between standard libraries, these do not, so a seed
-// names the same terrain and the same sensor noise with any standard library.
+// names the same terrain and the same sensor noise with any standard library. It stays apart
+// from envs/random.h's Rng on purpose: every documented run's terrain shapes and sensor noise are
+// this stream, and merging the two would leave none of them reproducible from its command.
 #pragma once
 
 #include <cmath>
