@@ -13,9 +13,12 @@
 
 namespace hmloco::eds {
 
-inline std::vector<std::string> ModalityImages(const std::string& modality) {
-  if (modality == "depth") return {kDepthImage};
-  if (modality == "lidar") return {kRangeImage, kRangeMaskImage};
+// Static lists: callers on per-frame paths (eval-eds, the trainers) allocate nothing.
+inline const std::vector<std::string>& ModalityImages(const std::string& modality) {
+  static const std::vector<std::string> depth = {kDepthImage};
+  static const std::vector<std::string> lidar = {kRangeImage, kRangeMaskImage};
+  if (modality == "depth") return depth;
+  if (modality == "lidar") return lidar;
   throw std::invalid_argument("no EDS modality '" + modality + "' (known: depth, lidar)");
 }
 

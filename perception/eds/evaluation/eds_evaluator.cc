@@ -20,7 +20,7 @@ std::string Size(int a, int b) { return std::to_string(a) + " x " + std::to_stri
 // raw_channels images present, of the encoder's size.
 void CheckModality(const ModalityConfig& m, const std::string& encoder, const DatasetLayout& l,
                    const std::string& model_file, const std::string& dataset_file) {
-  const std::vector<std::string> images = ModalityImages(m.name);
+  const std::vector<std::string>& images = ModalityImages(m.name);
   if (m.raw_channels > static_cast<int>(images.size())) {
     throw std::runtime_error(model_file + ": " + encoder + " expects " +
                              std::to_string(m.raw_channels) + " channels, the " + m.name +
@@ -49,7 +49,7 @@ void CheckModality(const ModalityConfig& m, const std::string& encoder, const Da
 // Column `frame` of the modality's images, stacked channel by channel into `out`.
 void StackFrame(const ModalityConfig& m, const SequenceBatch& batch, int frame,
                 Eigen::Ref<Eigen::VectorXf> out) {
-  const std::vector<std::string> images = ModalityImages(m.name);
+  const std::vector<std::string>& images = ModalityImages(m.name);
   const Eigen::Index hw = static_cast<Eigen::Index>(m.raw_height) * m.raw_width;
   for (int ch = 0; ch < m.raw_channels; ++ch) {
     out.segment(ch * hw, hw) = batch.Image(images[ch]).col(frame);

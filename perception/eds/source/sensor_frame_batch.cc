@@ -23,7 +23,7 @@ SensorFrameBatch::SensorFrameBatch(const mjModel* m, const SensorsConfig& sensor
   auto grid = std::make_shared<const TerrainGrid>(m, terrain_geom);
   const DatasetLayout& l = layout_;
   depth_image_ = l.ImageIndex(kDepthImage);
-  const std::vector<std::string> lidar_images = ModalityImages("lidar");  // range, mask
+  const std::vector<std::string>& lidar_images = ModalityImages("lidar");  // range, mask
   for (int c = 0; c < (lidar_mask ? 2 : 1); ++c) {
     lidar_images_.push_back(l.ImageIndex(lidar_images[c]));
   }

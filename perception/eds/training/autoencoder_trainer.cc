@@ -53,7 +53,7 @@ ModalityConfig AutoencoderModality(const AutoencoderTrainConfig& config, const s
 }
 
 void RawFrames(const ModalityConfig& modality, const SequenceBatch& batch, nn::Matrix* out) {
-  const std::vector<std::string> images = ModalityImages(modality.name);
+  const std::vector<std::string>& images = ModalityImages(modality.name);
   const Eigen::Index hw = modality.raw_height * modality.raw_width;
   out->resize(modality.raw_dim(), batch.length);
   for (int c = 0; c < modality.raw_channels; ++c) {
