@@ -165,12 +165,17 @@ std::string WarmStartReport::Summary() const {
       text += "; " + name + " weights x" + std::to_string(factor) + " (its scale changed)";
     }
   }
+  if (!widened.empty()) {
+    text += "\nwidened (new units: random in, zero out): ";
+    for (size_t i = 0; i < widened.size(); ++i) text += (i ? ", " : "") + widened[i];
+  }
   return text;
 }
 
 WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract& target_contract,
                                const std::string& target_description, ActorCritic* target,
-                               const std::vector<std::string>& reset_terms) {
+                               const WarmStartOptions& options) {
+  const std::vector<std::string>& reset_terms = options.reset_terms;
   CheckpointInfo info;
   std::unique_ptr<ActorCritic> source = LoadPolicy(path, &info);
   const CheckpointContract& source_contract = info.contract;
@@ -225,45 +230,54 @@ WarmStartReport InitFromPolicy(const std::string& path, const CheckpointContract
     }
   }
 
+  const char* sizes_hint = options.widen_hidden
+                               ? "policy.*_hidden_dims may only be wider with --init-widen"
+                               : "policy.*_hidden_dims must match";
   std::map<std::string, nn::Param> source_params;
   for (const nn::Param& p : source->Parameters()) source_params[p.name] = p;
   for (const nn::Param& p : target->Parameters()) {
     auto it = source_params.find(p.name);
     if (it == source_params.end()) {
-      throw std::runtime_error(both + ": " + p.name + " is not in the file (other hidden sizes: "
-                               "policy.actor_hidden_dims / critic_hidden_dims must match)");
+      throw std::runtime_error(both + ": " + p.name + " is not in the file (other hidden sizes: " +
+                               sizes_hint + ")");
     }
     const nn::Matrix& from = *it->second.value;
     nn::Matrix& to = *p.value;
     auto columns = first_layer_columns.find(p.name);
-    if (columns != first_layer_columns.end()) {
-      if (from.rows() != to.rows()) {
-        throw std::runtime_error(both + ": " + p.name + " has " + std::to_string(from.rows()) +
-                                 " units in the file, " + std::to_string(to.rows()) +
-                                 " in the new policy (policy.*_hidden_dims must match)");
-      }
-      to.setZero();
+    const bool first_layer = columns != first_layer_columns.end();
+    // The first layer's columns follow the observation map, so only its rows must fit.
+    const bool same_shape = from.rows() == to.rows() && (first_layer || from.cols() == to.cols());
+    const bool fits = from.rows() <= to.rows() && (first_layer || from.cols() <= to.cols());
+    if (!same_shape && !(options.widen_hidden && fits)) {
+      throw std::runtime_error(both + ": " + p.name + " is " + Shape(from) + " in the file, " +
+                               Shape(to) + " in the new policy (" + sizes_hint + ")");
+    }
+    if (!same_shape) report.widened.push_back(p.name + " " + Shape(from) + " -> " + Shape(to));
+    // Rows are units: rows past the file's are new units and keep their random initialisation.
+    const int rows = static_cast<int>(from.rows());
+    if (first_layer) {
+      auto old_units = to.topRows(rows);
+      old_units.setZero();
       const ColumnMap& map = columns->second;
       const ObservationNormalizer* normalizer = p.name == "actor.0.weight"
                                                     ? source->actor_normalizer()
                                                     : source->critic_normalizer();
       for (int j = 0; j < to.cols(); ++j) {
         if (map.from[j] < 0) continue;
-        to.col(j) = from.col(map.from[j]) * float(WeightFactor(map, j, normalizer));
+        old_units.col(j) = from.col(map.from[j]) * float(WeightFactor(map, j, normalizer));
       }
       continue;
     }
-    if (from.rows() != to.rows() || from.cols() != to.cols()) {
-      throw std::runtime_error(both + ": " + p.name + " is " + Shape(from) + " in the file, " +
-                               Shape(to) + " in the new policy (policy.*_hidden_dims must match)");
-    }
-    to = from;
+    // Columns past the file's are inputs from new units: the old units ignore them at first.
+    const int cols = static_cast<int>(from.cols());
+    to.topLeftCorner(rows, cols) = from;
+    to.topRightCorner(rows, to.cols() - cols).setZero();
   }
   if (source_params.size() != target->Parameters().size()) {
     throw std::runtime_error(both + ": the file has " + std::to_string(source_params.size()) +
                              " tensors, the new policy " +
-                             std::to_string(target->Parameters().size()) +
-                             " (policy.*_hidden_dims must match)");
+                             std::to_string(target->Parameters().size()) + " (" + sizes_hint +
+                             ")");
   }
   MapNormalizer(source->actor_normalizer(), target->actor_normalizer(),
                 first_layer_columns["actor.0.weight"], "policy", path, target_description);

@@ -40,6 +40,7 @@ struct TrainOptions {
   std::string resume;
   std::string init_from;
   std::vector<std::string> init_zero;  // terms whose columns start at zero anyway
+  bool init_widen = false;             // hidden layers may be wider than the file's
   bool overwrite = false;
 };
 
@@ -82,6 +83,9 @@ void RunTrain(const TrainOptions& o) {
   if (!o.init_zero.empty() && o.init_from.empty()) {
     throw std::runtime_error("--init-zero applies to --init-from: give the policy to start from");
   }
+  if (o.init_widen && o.init_from.empty()) {
+    throw std::runtime_error("--init-widen applies to --init-from: give the policy to start from");
+  }
   if (!o.resume.empty() && (!o.run_dir.empty() || o.overwrite)) {
     throw std::runtime_error("--resume names its run directory: --run-dir and --overwrite do not "
                              "apply");
@@ -100,8 +104,8 @@ void RunTrain(const TrainOptions& o) {
   Communicator& comm = Job();
   rl::RequireSameOnEveryRank(
       comm, rl::Fingerprint(config.doc.Dump() + "\n" + CodeVersion() + "\n" + o.resume + "\n" +
-                            o.init_from),
-      "configuration (resolved config, code version, --resume, --init-from)");
+                            o.init_from + (o.init_widen ? " --init-widen" : "")),
+      "configuration (resolved config, code version, --resume, --init-from, --init-widen)");
   // Everything that can fail on the inputs (env, networks, the warm start, the checkpoint to
   // resume) runs before anything in the run directory is written, so a bad input touches no file.
   const EnvConfig rank_env = RankEnvConfig(config.env, comm);
@@ -132,9 +136,13 @@ void RunTrain(const TrainOptions& o) {
       throw std::runtime_error(o.init_from + ": --init-from copies a policy whose actions mean "
                                "something else in " + target + ":" + text);
     }
+    rl::WarmStartOptions warm_start;
+    warm_start.reset_terms = o.init_zero;
+    warm_start.widen_hidden = o.init_widen;
     warm_start_summary = rl::InitFromPolicy(o.init_from, contract, target,
-                                            &runner.actor_critic(), o.init_zero).Summary();
+                                            &runner.actor_critic(), warm_start).Summary();
     contract.SetString("init_from", o.init_from);
+    if (o.init_widen) contract.SetString("init_widen", "true");
     if (!o.init_zero.empty()) contract.SetStrings("init_zero", o.init_zero);
   }
   // The directory's lock first: a second process on it fails here, before reading or writing.
@@ -191,6 +199,9 @@ void RunTrain(const TrainOptions& o) {
     }
     if (resumed.contract.Has("init_zero")) {
       contract.SetStrings("init_zero", resumed.contract.GetStrings("init_zero"));
+    }
+    if (resumed.contract.Has("init_widen")) {
+      contract.SetString("init_widen", resumed.contract.GetString("init_widen"));
     }
     runner.set_max_iterations(config.ppo.max_iterations);
   }
@@ -280,6 +291,9 @@ void AddTrainCommand(CLI::App& app) {
                   "with --init-from: these observation terms start at zero too (e.g. "
                   "heightmap,heightmap_gt, so a grid study starts every variant alike)")
       ->delimiter(',');
+  cmd->add_flag("--init-widen", o->init_widen,
+                "with --init-from: policy.*_hidden_dims may be wider than the file's (new units "
+                "start with zero outgoing weights: the policy acts as the file's at iteration 0)");
   cmd->callback([o]() { RunTrain(*o); });
 }
 

@@ -232,8 +232,10 @@ TEST_F(WarmStartTest, ResetTermsStartAtZeroWhereTheFileHasThem) {
   const std::string path = SaveSource(config_);
   std::unique_ptr<ActorCritic> source = LoadPolicy(path);
   ActorCritic target(Dim(src_actor_), Dim(src_critic_), 3, config_, 1);
-  const WarmStartReport report = InitFromPolicy(
-      path, Contract(src_actor_, src_critic_), "target.yaml", &target, {"joint_pos"});
+  WarmStartOptions reset_joint_pos;
+  reset_joint_pos.reset_terms = {"joint_pos"};
+  const WarmStartReport report = InitFromPolicy(path, Contract(src_actor_, src_critic_),
+                                                "target.yaml", &target, reset_joint_pos);
   EXPECT_EQ(report.groups[0].zeroed, (std::vector<std::string>{"joint_pos"}));
   EXPECT_EQ(report.groups[1].zeroed, (std::vector<std::string>{"joint_pos"}));
   const Eigen::MatrixXf& actor = *target.Parameters()[0].value;  // actor.0.weight: 9 columns
@@ -247,8 +249,10 @@ TEST_F(WarmStartTest, ResetTermsStartAtZeroWhereTheFileHasThem) {
   EXPECT_EQ(target.ActInference(obs), before);
   // A reset term that neither group has is a typo, not a no-op.
   ActorCritic other(Dim(src_actor_), Dim(src_critic_), 3, config_, 1);
+  WarmStartOptions reset_heightmap;
+  reset_heightmap.reset_terms = {"heightmap"};
   ExpectError([&] { InitFromPolicy(path, Contract(src_actor_, src_critic_), "target.yaml", &other,
-                                   {"heightmap"}); },
+                                   reset_heightmap); },
               {"target.yaml", "--init-zero heightmap"});
 }
 
@@ -271,6 +275,63 @@ void ExpectError(const std::function<void()>& f, const std::vector<std::string>&
       EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what() << " lacks " << p;
     }
   }
+}
+
+// --init-widen: wider hidden layers from a narrower file, together with a new observation term.
+TEST_F(WarmStartTest, WiderHiddenLayersActAndValueAsTheFileAndTheNewUnitsLearn) {
+  const std::string path = SaveSource(config_);
+  std::unique_ptr<ActorCritic> source = LoadPolicy(path);
+  ActorCriticConfig wider = config_;
+  wider.actor_hidden_dims = {32, 11};  // the file: {16, 8}
+  wider.critic_hidden_dims = {20};     // the file: {12}
+  ActorCritic target(Dim(dst_actor_), Dim(dst_critic_), 3, wider, 99);
+  WarmStartOptions widen;
+  widen.widen_hidden = true;
+  const WarmStartReport report =
+      InitFromPolicy(path, Contract(dst_actor_, dst_critic_), "target.yaml", &target, widen);
+  EXPECT_EQ(report.widened.size(), 8u);  // actor.{0,2,4}.weight, actor.{0,2}.bias, critic.{0,2}.weight, critic.0.bias
+  EXPECT_NE(report.Summary().find("actor.0.weight (16 x 9) -> (32 x 15)"), std::string::npos)
+      << report.Summary();
+
+  const Eigen::MatrixXf actor_obs = Eigen::MatrixXf::Random(Dim(src_actor_), 5) * 4.f;
+  const Eigen::MatrixXf critic_obs = Eigen::MatrixXf::Random(Dim(src_critic_), 5) * 4.f;
+  const Eigen::MatrixXf new_actor = CopyShared(
+      actor_obs, src_actor_, Eigen::MatrixXf::Random(Dim(dst_actor_), 5) * 10.f, dst_actor_);
+  const Eigen::MatrixXf new_critic = CopyShared(
+      critic_obs, src_critic_, Eigen::MatrixXf::Random(Dim(dst_critic_), 5) * 10.f, dst_critic_);
+  const Eigen::MatrixXf old_actions = source->ActInference(actor_obs);
+  EXPECT_LT((target.ActInference(new_actor) - old_actions).cwiseAbs().maxCoeff(), 1e-5f);
+  const Eigen::MatrixXf old_values = source->Value(critic_obs);
+  EXPECT_LT((target.Value(new_critic) - old_values).cwiseAbs().maxCoeff(), 1e-5f);
+
+  // The new units are alive: they keep random incoming weights, and the first backward pass
+  // reaches the (zero) weights from them into the old units.
+  std::map<std::string, nn::Param> params;
+  for (const nn::Param& p : target.Parameters()) params[p.name] = p;
+  EXPECT_FALSE(params["actor.0.weight"].value->bottomRows(16).isZero());
+  EXPECT_TRUE(params["actor.2.weight"].value->topRightCorner(8, 16).isZero());
+  target.ZeroGrad();
+  std::mt19937_64 rng(3);
+  target.Act(new_actor, new_critic, rng, /*update_normalizers=*/false);
+  const Eigen::MatrixXf actions = target.actions();
+  target.Evaluate(target.actor_input(), target.critic_input(), actions);
+  target.Backward(Eigen::MatrixXf::Ones(1, 5), Eigen::MatrixXf::Ones(1, 5), 0.0);
+  EXPECT_GT(params["actor.2.weight"].grad->topRightCorner(8, 16).cwiseAbs().maxCoeff(), 0.f);
+  EXPECT_GT(params["critic.2.weight"].grad->rightCols(8).cwiseAbs().maxCoeff(), 0.f);
+
+  // Narrower or deeper stays an error, naming the flag.
+  ActorCriticConfig narrower = config_;
+  narrower.actor_hidden_dims = {16, 4};
+  ActorCritic small(Dim(dst_actor_), Dim(dst_critic_), 3, narrower, 1);
+  ExpectError([&] { InitFromPolicy(path, Contract(dst_actor_, dst_critic_), "target.yaml",
+                                   &small, widen); },
+              {path, "target.yaml", "actor.2.weight", "--init-widen"});
+  ActorCriticConfig deeper = config_;
+  deeper.critic_hidden_dims = {12, 12};
+  ActorCritic deep(Dim(dst_actor_), Dim(dst_critic_), 3, deeper, 1);
+  ExpectError([&] { InitFromPolicy(path, Contract(dst_actor_, dst_critic_), "target.yaml",
+                                   &deep, widen); },
+              {path, "target.yaml", "critic.", "--init-widen"});
 }
 
 TEST_F(WarmStartTest, MismatchesNameBothFilesAndTheField) {
