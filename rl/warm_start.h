@@ -52,7 +52,7 @@ struct WarmStartReport {
   std::string source;  // the file
   std::vector<WarmStartGroupReport> groups;
   std::vector<std::string> widened;  // e.g. "actor.0.weight (256 x 246) -> (512 x 246)"
-  std::string Summary() const;  // one line per group
+  std::string Summary() const;  // one line per group (and one listing the widened tensors)
 };
 
 // Initializes `target` (built for `target_contract`, e.g. the env's MakePolicyContract) from the

@@ -289,7 +289,8 @@ TEST_F(WarmStartTest, WiderHiddenLayersActAndValueAsTheFileAndTheNewUnitsLearn) 
   widen.widen_hidden = true;
   const WarmStartReport report =
       InitFromPolicy(path, Contract(dst_actor_, dst_critic_), "target.yaml", &target, widen);
-  EXPECT_EQ(report.widened.size(), 8u);  // actor.{0,2,4}.weight, actor.{0,2}.bias, critic.{0,2}.weight, critic.0.bias
+  // actor.{0,2,4}.weight, actor.{0,2}.bias, critic.{0,2}.weight, critic.0.bias
+  EXPECT_EQ(report.widened.size(), 8u);
   EXPECT_NE(report.Summary().find("actor.0.weight (16 x 9) -> (32 x 15)"), std::string::npos)
       << report.Summary();
 
