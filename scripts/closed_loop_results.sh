@@ -27,6 +27,10 @@ export HMLOCO OMP_WAIT_POLICY=passive
 POLICY=${1:-assets/policies/terrain_walk.h5}
 OUT=${2:-runs/closed-loop}
 EPISODES=${3:-20}
+# A policy-driven recording puts env i on terrain type i % types (the training env's columns), so
+# it takes one env per type of configs/perception/dataset.yaml (7): with fewer, stairs and boxes
+# are never recorded (`hmloco dataset` refuses that).
+RECORD_ENVS=(--set env.num_envs=${RECORD_ENVS:-7})
 TAG=$(basename "$POLICY" .h5)
 mkdir -p "$OUT"
 
@@ -34,7 +38,7 @@ if [ -z "${SUITES_ONLY:-}" ]; then
   [ -f "$OUT/dataset_walk.h5" ] || "$HMLOCO" dataset --out "$OUT/dataset_walk.h5" --samples 8000 \
     --set dataset.walk.height_jitter=0.05 --set dataset.walk.pitch_jitter=0.05
   [ -f "$OUT/dataset_policy.h5" ] || "$HMLOCO" dataset --out "$OUT/dataset_policy.h5" \
-    --samples 8000 --checkpoint "$POLICY"
+    --samples 8000 --checkpoint "$POLICY" "${RECORD_ENVS[@]}"
   for m in depth lidar; do
     [ -f "$OUT/ae-$m/autoencoder_$m.h5" ] || "$HMLOCO" pretrain-ae --modality "$m" \
       --dataset "$OUT/dataset_walk.h5" --out "$OUT/ae-$m" --set autoencoder.epochs=4
@@ -59,7 +63,7 @@ if [ -z "${SUITES_ONLY:-}" ]; then
   for samples in ${DAGGER_SAMPLES:-}; do
     round=$((round + 1))
     [ -f "$OUT/dataset_policy_eds$round.h5" ] || "$HMLOCO" dataset \
-      --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" \
+      --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" "${RECORD_ENVS[@]}" \
       --set heightmap.source=eds --set heightmap.eds_env_share=1 \
       --set heightmap.eds_model="$OUT/$previous/eds_model.h5"
     train "dagger$round" "policy_eds$round"

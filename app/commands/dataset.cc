@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/atomic_file.h"
 #include "app/cli_checks.h"
@@ -41,6 +42,7 @@ class PolicyDriver : public MotionDriver {
   PolicyDriver(const AppConfig& config, const std::string& checkpoint, double frame_rate)
       : env_(MakeVecEnv(config)), policy_(rl::LoadPolicy(checkpoint, &info_)) {
     RequirePolicyFitsEnv(*policy_, info_.contract, checkpoint, *env_);
+    RequireEveryTerrainTypeRecorded(config.env.terrain);
     steps_per_frame_ = ControlStepsPerFrame(frame_rate, env_->step_dt());
     broken_.assign(env_->num_envs(), 0);
     env_->Reset();
@@ -66,6 +68,31 @@ class PolicyDriver : public MotionDriver {
   void NextSequence(int env) override {}  // the next window of the same env episode
 
  private:
+  // The VecEnv keeps env i on one terrain column for good (TerrainCurriculum), unlike the
+  // scripted walk's tile shuffle: too few envs would leave whole types out of the dataset.
+  void RequireEveryTerrainTypeRecorded(const TerrainConfig& terrain) const {
+    const TerrainMap& map = env_->terrain();
+    if (map.is_plane()) return;
+    std::vector<int> envs_on(map.num_types(), 0);  // (num_types)
+    for (int i = 0; i < num_envs(); ++i) ++envs_on[env_->curriculum().column(i)];
+    std::vector<std::string> missing;
+    int wanted = 0;  // types with a share of the envs
+    for (int c = 0; c < map.num_types(); ++c) {
+      if (!terrain.type_shares.empty() && terrain.type_shares[c] == 0) continue;
+      ++wanted;
+      if (envs_on[c] == 0) missing.push_back(TerrainTypeName(map.type_of_column(c)));
+    }
+    if (missing.empty()) return;
+    std::string names;
+    for (const std::string& name : missing) names += (names.empty() ? "" : ", ") + name;
+    throw ConfigError("env.num_envs",
+                      std::to_string(num_envs()) + " envs driven by a policy cover " +
+                          std::to_string(wanted - static_cast<int>(missing.size())) + " of " +
+                          std::to_string(wanted) + " terrain types (each env stays on one), so " +
+                          names + " would never be recorded: use at least " +
+                          std::to_string(wanted) + " envs (a multiple records every type equally)");
+  }
+
   rl::CheckpointInfo info_;  // before policy_: LoadPolicy fills it
   std::unique_ptr<VecEnv> env_;
   std::unique_ptr<ActorCritic> policy_;

@@ -8,7 +8,8 @@
 defaults: [../env/default.yaml]
 
 env:
-  num_envs: 4        # sequences recorded in parallel (one sensor rig each)
+  num_envs: 4        # sequences recorded in parallel (one sensor rig each); with --checkpoint
+                     # each env stays on one terrain type: use one per type (7) or more
   threads: 0         # 0 = all cores
 
 terrain:
