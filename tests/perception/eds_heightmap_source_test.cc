@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "envs/heightmap/heightmap_source.h"
+#include "envs/heightmap/heightmap_warp.h"
 #include "envs/random.h"
 #include "envs/terrain/uniform_rng.h"
 #include "envs/vec_env.h"
@@ -214,6 +215,7 @@ TEST_F(EdsSourceTest, MatchesHandRunInferenceHeldBetweenFramesAndResetsOneEnv) {
   EdsInference hand(EdsModel::Load(model_file_), n);
   std::vector<uint8_t> pending(n, 1);
   std::vector<double> frame_z(n, 0.0);
+  std::vector<PlanarPose> frame_pose(n);
   Rng rng(9);
   int frames = 0, zero_checks = 0, held_checks = 0, fresh_checks = 0, timeouts = 0;
   env.Reset();
@@ -241,6 +243,7 @@ TEST_F(EdsSourceTest, MatchesHandRunInferenceHeldBetweenFramesAndResetsOneEnv) {
       ASSERT_TRUE(source->inference().gru_state() == hand.gru_state()) << "step " << t;
       for (int e = 0; e < n; ++e) {
         frame_z[e] = env.state(e).base_pos_w.z();
+        frame_pose[e] = {env.state(e).base_pos_w.head<2>(), env.state(e).base_yaw};
         for (int i = 0; i < np; ++i) {
           ASSERT_EQ(out(i, e), std::clamp(static_cast<double>(expected(i, e)), -clip, clip));
         }
@@ -269,10 +272,17 @@ TEST_F(EdsSourceTest, MatchesHandRunInferenceHeldBetweenFramesAndResetsOneEnv) {
           ++zero_checks;
           continue;
         }
-        // Held: the same world heights, referenced to the current base z.
-        const double dz = frame_z[e] - env.state(e).base_pos_w.z();
+        // Held: the frame's prediction moved to where the base is now (heightmap_warp_test
+        // checks the warp), as world heights referenced to the current base z.
+        const RobotState& now = env.state(e);
+        const Eigen::VectorXf prediction = hand.heightmap().col(e);
+        Eigen::VectorXd warped(np);
+        WarpHeightmap(env.spec().heightmap_grid, prediction.data(), frame_pose[e],
+                      {now.base_pos_w.head<2>(), now.base_yaw}, warped.data());
+        EXPECT_GT((now.base_pos_w.head<2>() - frame_pose[e].xy).norm(), 0.0);  // it moved
+        const double dz = frame_z[e] - now.base_pos_w.z();
         for (int i = 0; i < np; ++i) {
-          const double held = hand.heightmap()(i, e);
+          const double held = warped(i);
           ASSERT_EQ(out(i, e), std::clamp(held + dz, -clip, clip)) << "step " << t;
           if (std::abs(held + dz) < clip) {
             ASSERT_NEAR(out(i, e) + env.state(e).base_pos_w.z(), held + frame_z[e], 1e-12);

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "envs/heightmap/ground_truth_heightmap_source.h"
+#include "envs/heightmap/heightmap_warp.h"
 #include "envs/terrain/uniform_rng.h"
 #include "perception/dataset/motion_driver.h"
 
@@ -126,6 +127,7 @@ void EdsHeightmapSource::Allocate(const HeightmapContext& context) {
   reset_.assign(n, 1);  // every env starts an episode at its first frame
   step_reset_.assign(eds_envs_, 0);  // the flags of the EDS envs only
   frame_z_.assign(n, 0.0);
+  frame_pose_.assign(n, PlanarPose{});
   computes_ = frames_run_ = 0;
   // One step on the (zero) frame buffers sizes every layer's workspace, so no frame allocates.
   const EdsConfig& c = inference_->config();
@@ -146,6 +148,7 @@ void EdsHeightmapSource::RunFrame() {
     frames_->Capture(env, data[env],
                      {s.base_pos_w, s.base_quat_w, s.base_lin_vel_b, s.base_ang_vel_b});
     frame_z_[env] = s.base_pos_w.z();
+    frame_pose_[env] = {s.base_pos_w.head<2>(), s.base_yaw};
     step_reset_[env] = reset_[env];
     reset_[env] = 0;
   }
@@ -172,9 +175,13 @@ void EdsHeightmapSource::Compute(Eigen::Ref<Eigen::MatrixXd> out) {
       std::fill(o, o + np, 0.0);
       continue;
     }
-    const double dz = frame_z_[env] - states[env].base_pos_w.z();
-    const nn::Scalar* p = pred.col(env).data();
-    for (int i = 0; i < np; ++i) o[i] = std::clamp(static_cast<double>(p[i]) + dz, -clip, clip);
+    // Held between frames: the frame's terrain, where the base is now (in the plane, then
+    // referenced to the current base z).
+    const RobotState& now = states[env];
+    WarpHeightmap(*context_.grid, pred.col(env).data(), frame_pose_[env],
+                  {now.base_pos_w.head<2>(), now.base_yaw}, o);
+    const double dz = frame_z_[env] - now.base_pos_w.z();
+    for (int i = 0; i < np; ++i) o[i] = std::clamp(o[i] + dz, -clip, clip);
   }
 }
 

@@ -20,10 +20,11 @@
 // height - base z + base_offset, so the EDS predicts the ground-truth source's quantity and only
 // the clip to +-heightmap.clip is added here. The model file does not record the dataset's
 // base_offset: the env's heightmap.base_offset must equal the one the dataset was recorded with
-// (both default to 0.78). While a prediction is held the base moves; the held values are kept as
-// terrain heights in the world z, i.e. out = clip(pred + z_frame - z_now), so the vertical
-// reference stays the current base height as for the ground truth (horizontal and yaw motion
-// since the frame, up to ~8 cm at 1 m/s, is not compensated).
+// (both default to 0.78). While a prediction is held the base moves (up to 8 cm at 1 m/s over
+// the 4 held steps): the held grid is resampled where the base is now (heightmap_warp.h:
+// bilinear in x, y and yaw, the frame's edge values beyond its grid) and kept as terrain heights
+// in the world z, out = clip(warp(pred) + z_frame - z_now), so the held map stays on the ground
+// it described and its vertical reference is the current base height, as for the ground truth.
 //
 // heightmap.eds_env_share < 1 puts only the first round(share * num_envs) envs (at least one) on
 // the EDS; the others read SampleGroundTruthHeightmap, so a closed-loop training keeps exact
@@ -37,6 +38,7 @@
 #include <vector>
 
 #include "envs/heightmap/heightmap_source.h"
+#include "envs/heightmap/heightmap_warp.h"
 #include "envs/sensors/sensor_config.h"
 #include "perception/eds/eds_inference.h"
 #include "perception/eds/source/sensor_frame_batch.h"
@@ -95,6 +97,7 @@ class EdsHeightmapSource : public HeightmapSource {
   std::vector<uint8_t> reset_;       // (num_envs) set by Reset, consumed by the next frame
   std::vector<uint8_t> step_reset_;  // (eds_envs_) the flags given to this frame's Step
   std::vector<double> frame_z_;      // (num_envs) base z (m) at the last frame
+  std::vector<PlanarPose> frame_pose_;  // (num_envs) base x, y and yaw at the last frame
 };
 
 // Registers "eds" in the heightmap source registry with these settings (replacing an earlier
