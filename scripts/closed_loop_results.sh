@@ -63,7 +63,8 @@ if [ -z "${SUITES_ONLY:-}" ]; then
   for samples in ${DAGGER_SAMPLES:-}; do
     round=$((round + 1))
     [ -f "$OUT/dataset_policy_eds$round.h5" ] || "$HMLOCO" dataset \
-      --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" "${RECORD_ENVS[@]}" \
+      --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" \
+      "${RECORD_ENVS[@]}" \
       --set heightmap.source=eds --set heightmap.eds_env_share=1 \
       --set heightmap.eds_model="$OUT/$previous/eds_model.h5"
     train "dagger$round" "policy_eds$round"

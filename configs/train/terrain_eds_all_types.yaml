@@ -7,7 +7,8 @@
 #   TERRAIN_COLUMNS=5 DAGGER_SAMPLES="8000 16000" EDS_MODELS=policy SUITES=gt \
 #     scripts/closed_loop_results.sh assets/policies/terrain_walk.h5 runs/closed-loop-v2 20
 # (with runs/closed-loop's dataset_walk.h5 and autoencoders linked in), and the run is
-#   hmloco train --config configs/train/terrain_eds_all_types.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_eds_all_types.yaml \
+#     --init-from assets/policies/terrain_walk.h5
 # The iteration count is the first fine-tune's (its 80-minute cap ended it at 803), so the two
 # compare at equal env steps (4.93M), from the same seed (10).
 defaults: [terrain_eds_dagger.yaml]
