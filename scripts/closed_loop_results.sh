@@ -17,6 +17,7 @@
 #                                    that many frames while it walks on the previous round's EDS
 #                                    (round 1: the policy-data one), and reconstructor dagger<k>
 #                                    is trained on that recording alone; suites eds-dagger<k>
+#   RECORD_ENVS=14 ...               envs of the policy recordings (default 7, one per type)
 #
 # Prints the closed-loop table (scripts/closed_loop_table.py). Steps whose output exists are
 # skipped, so an interrupted run continues where it stopped.
@@ -30,7 +31,7 @@ EPISODES=${3:-20}
 # A policy-driven recording puts env i on terrain type i % types (the training env's columns), so
 # it takes one env per type of configs/perception/dataset.yaml (7): with fewer, stairs and boxes
 # are never recorded (`hmloco dataset` refuses that).
-RECORD_ENVS=(--set env.num_envs=${RECORD_ENVS:-7})
+record_envs=(--set env.num_envs="${RECORD_ENVS:-7}")
 TAG=$(basename "$POLICY" .h5)
 mkdir -p "$OUT"
 
@@ -38,7 +39,7 @@ if [ -z "${SUITES_ONLY:-}" ]; then
   [ -f "$OUT/dataset_walk.h5" ] || "$HMLOCO" dataset --out "$OUT/dataset_walk.h5" --samples 8000 \
     --set dataset.walk.height_jitter=0.05 --set dataset.walk.pitch_jitter=0.05
   [ -f "$OUT/dataset_policy.h5" ] || "$HMLOCO" dataset --out "$OUT/dataset_policy.h5" \
-    --samples 8000 --checkpoint "$POLICY" "${RECORD_ENVS[@]}"
+    --samples 8000 --checkpoint "$POLICY" "${record_envs[@]}"
   for m in depth lidar; do
     [ -f "$OUT/ae-$m/autoencoder_$m.h5" ] || "$HMLOCO" pretrain-ae --modality "$m" \
       --dataset "$OUT/dataset_walk.h5" --out "$OUT/ae-$m" --set autoencoder.epochs=4
@@ -64,7 +65,7 @@ if [ -z "${SUITES_ONLY:-}" ]; then
     round=$((round + 1))
     [ -f "$OUT/dataset_policy_eds$round.h5" ] || "$HMLOCO" dataset \
       --out "$OUT/dataset_policy_eds$round.h5" --samples "$samples" --checkpoint "$POLICY" \
-      "${RECORD_ENVS[@]}" \
+      "${record_envs[@]}" \
       --set heightmap.source=eds --set heightmap.eds_env_share=1 \
       --set heightmap.eds_model="$OUT/$previous/eds_model.h5"
     train "dagger$round" "policy_eds$round"

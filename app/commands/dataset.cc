@@ -75,21 +75,24 @@ class PolicyDriver : public MotionDriver {
     if (map.is_plane()) return;
     std::vector<int> envs_on(map.num_types(), 0);  // (num_types)
     for (int i = 0; i < num_envs(); ++i) ++envs_on[env_->curriculum().column(i)];
-    std::vector<std::string> missing;
-    int wanted = 0;  // types with a share of the envs
+    std::string missing;  // names of the types with a share of the envs but none on them
+    int wanted = 0, covered = 0;
     for (int c = 0; c < map.num_types(); ++c) {
       if (!terrain.type_shares.empty() && terrain.type_shares[c] == 0) continue;
       ++wanted;
-      if (envs_on[c] == 0) missing.push_back(TerrainTypeName(map.type_of_column(c)));
+      if (envs_on[c] > 0) {
+        ++covered;
+      } else {
+        missing += (missing.empty() ? "" : ", ");
+        missing += TerrainTypeName(map.type_of_column(c));
+      }
     }
     if (missing.empty()) return;
-    std::string names;
-    for (const std::string& name : missing) names += (names.empty() ? "" : ", ") + name;
     throw ConfigError("env.num_envs",
                       std::to_string(num_envs()) + " envs driven by a policy cover " +
-                          std::to_string(wanted - static_cast<int>(missing.size())) + " of " +
+                          std::to_string(covered) + " of " +
                           std::to_string(wanted) + " terrain types (each env stays on one), so " +
-                          names + " would never be recorded: use at least " +
+                          missing + " would never be recorded: use at least " +
                           std::to_string(wanted) + " envs (a multiple records every type equally)");
   }
 

@@ -3,10 +3,9 @@
 # behind terrain_eds_dagger.yaml's EDS came from 4 envs, each kept on one of the first four types
 # (flat, slopes, rough): no stairs down, no boxes, under 2 % stairs up. Recorded again with 7 envs
 # (one per type) by the shipped walker, DAgger rounds 1 and 2 on top;
-# assets/perception/eds_terrain_walk_all_types.h5 is round 2's model, rebuilt by
-#   TERRAIN_COLUMNS=5 DAGGER_SAMPLES="8000 16000" EDS_MODELS=policy SUITES=gt \
-#     scripts/closed_loop_results.sh assets/policies/terrain_walk.h5 runs/closed-loop-v2 20
-# (with runs/closed-loop's dataset_walk.h5 and autoencoders linked in), and the run is
+# assets/perception/eds_terrain_walk_all_types.h5 is round 2's model (runs/closed-loop-v2/
+# eds-dagger2), built by the command in docs/results.md ("The policy-recorded datasets held no
+# stairs and no boxes"), and the run is
 #   hmloco train --config configs/train/terrain_eds_all_types.yaml \
 #     --init-from assets/policies/terrain_walk.h5
 # The iteration count is the first fine-tune's (its 80-minute cap ended it at 803), so the two
@@ -18,7 +17,7 @@ heightmap:
 
 runner:
   name: terrain_eds_all_types
-  max_wall_clock_s: 5400  # a safety cap, above the ~80 min the 803 iterations take
+  max_wall_clock_s: 5400  # a safety cap; the 803 iterations took 88 min here
 
 ppo:
   max_iterations: 803
