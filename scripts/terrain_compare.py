@@ -2,7 +2,9 @@
 """Compares two terrain suites of scripts/terrain_eval.sh (policy A against baseline B): per
 terrain the fall rate and the linear / angular tracking errors with their 95 % intervals, whether
 the intervals separate (a difference beyond the episode-count noise), and over the terrain tiles
-the relative reduction (B - A) / B of each, the paper's comparison. Prints a markdown table.
+the relative reduction (B - A) / B of each, the paper's comparison, and how far the robots that
+lasted the whole episode got on each tile (a walker can avoid falls by not climbing).
+Prints markdown tables.
 
 Usage: scripts/terrain_compare.py A_DIR B_DIR [--labels A,B] [--paper 70.1,25.0,17.2]
 """
@@ -39,6 +41,14 @@ def wilson(k, n, z=1.96):
 def separated(a, b):
     """True when the two 95 % intervals do not overlap."""
     return a[1] < b[0] or b[1] < a[0]
+
+
+def survivors_distance(j):
+    """Mean distance (m) and count of the episodes that ran the full length without a fall."""
+    full = j["episode_length_s_max"] - 1e-6
+    d = [e["distance_m"] for e in j.get("per_episode", [])
+         if not e["fell"] and e["length_s"] >= full]
+    return (sum(d) / len(d) if d else float("nan"), len(d))
 
 
 def cell(j, key, scale=1.0, unit=""):
@@ -82,6 +92,12 @@ def main():
         mb = sum(b[n][key] for n in tiles) / len(tiles)
         red = 100 * (mb - ma) / mb if mb > 0 else float("nan")
         print(f"| {label} | {fmt.format(ma)} | {fmt.format(mb)} | {red:.1f} % | {ref:.1f} % |")
+    print()
+    print(f"| full-length survivors' distance (m) | {la} | {lb} |")
+    print("|---|---|---|")
+    for n in names:
+        (da, ka), (db, kb) = survivors_distance(a[n]), survivors_distance(b[n])
+        print(f"| {n} | {da:.2f} ({ka} episodes) | {db:.2f} ({kb} episodes) |")
     # The fall rates pooled over the tiles' episodes, with their intervals.
     pooled = []
     for runs in (a, b):
