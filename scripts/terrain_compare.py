@@ -3,7 +3,7 @@
 terrain the fall rate and the linear / angular tracking errors with their 95 % intervals, whether
 the intervals separate (a difference beyond the episode-count noise), and over the terrain tiles
 the relative reduction (B - A) / B of each, the paper's comparison, and how far the robots that
-lasted the whole episode got on each tile (a walker can avoid falls by not climbing).
+lasted the whole episode (the survivors) got on each tile (a walker can avoid falls by not climbing).
 Prints markdown tables.
 
 Usage: scripts/terrain_compare.py A_DIR B_DIR [--labels A,B] [--paper 70.1,25.0,17.2]
@@ -44,10 +44,9 @@ def separated(a, b):
 
 
 def survivors_distance(j):
-    """Mean distance (m) and count of the episodes that ran the full length without a fall."""
-    full = j["episode_length_s_max"] - 1e-6
-    d = [e["distance_m"] for e in j.get("per_episode", [])
-         if not e["fell"] and e["length_s"] >= full]
+    """Mean distance (m) and count of the episodes that ended neither in a fall nor off the
+    terrain, i.e. ran the full length: terrain_eval.sh's "survivors" column, by the same rule."""
+    d = [e["distance_m"] for e in j["per_episode"] if not e["fell"] and not e["off_terrain"]]
     return (sum(d) / len(d) if d else float("nan"), len(d))
 
 
@@ -93,7 +92,7 @@ def main():
         red = 100 * (mb - ma) / mb if mb > 0 else float("nan")
         print(f"| {label} | {fmt.format(ma)} | {fmt.format(mb)} | {red:.1f} % | {ref:.1f} % |")
     print()
-    print(f"| full-length survivors' distance (m) | {la} | {lb} |")
+    print(f"| 20 s survivors' distance (m) | {la} | {lb} |")
     print("|---|---|---|")
     for n in names:
         (da, ka), (db, kb) = survivors_distance(a[n]), survivors_distance(b[n])
