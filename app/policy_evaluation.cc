@@ -10,6 +10,16 @@
 
 namespace hmloco::app {
 
+void CellErrorSums::Add(const Eigen::VectorXd& diff) {
+  if (samples == 0) {
+    abs_sum = Eigen::VectorXd::Zero(diff.size());
+    sum = Eigen::VectorXd::Zero(diff.size());
+  }
+  abs_sum += diff.cwiseAbs();
+  sum += diff;
+  ++samples;
+}
+
 PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
                                 const rl::CheckpointContract& contract, int episodes,
                                 const std::string& checkpoint) {
@@ -19,6 +29,8 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
   RequirePolicyFitsEnv(policy, contract, checkpoint, *env);
   PolicyEvaluation result;
   result.heightmap_source = env->spec().heightmap_source;
+  result.grid_nx = env->spec().heightmap_grid.nx;
+  result.grid_ny = env->spec().heightmap_grid.ny;
   const int n = env->num_envs();
   env->Reset();
   std::vector<EpisodeRow> rows(n);
@@ -74,10 +86,12 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
       ground(live_steps[i] % window, i) = ground_under(i);
       ++live_steps[i];
       if (has_heightmap) {
-        const auto diff = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
+        const Eigen::VectorXd diff = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
         heightmap_abs_sum += diff.cwiseAbs().sum();
         heightmap_sum += diff.sum();
         heightmap_cells += diff.size();
+        result.cells.Add(diff);
+        result.cells_by_terrain[r.terrain].Add(diff);
       }
       const RobotState& s = env->state(i);
       r.lin_err += env->step_dt() * std::hypot(s.command.vx - s.base_lin_vel_b.x(),

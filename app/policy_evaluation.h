@@ -3,6 +3,8 @@
 // intervals. Used by `hmloco eval` and `hmloco robustness`.
 #pragma once
 
+#include <Eigen/Core>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -30,6 +32,17 @@ struct EpisodeRow {
   double distance_m = 0, rise_last_s_m = 0;
 };
 
+// The policy's heightmap minus the ground truth, summed per grid cell over live steps: where in
+// the robot-centric grid a noisy or EDS source errs (under the feet, ahead, at the sides).
+struct CellErrorSums {
+  Eigen::VectorXd abs_sum, sum;  // (num_points) in grid order (envs/heightmap/heightmap_grid.h)
+  int64_t samples = 0;           // live steps added
+
+  void Add(const Eigen::VectorXd& diff);
+  Eigen::VectorXd MaeCm() const { return 100.0 * abs_sum / static_cast<double>(samples); }
+  Eigen::VectorXd BiasCm() const { return 100.0 * sum / static_cast<double>(samples); }
+};
+
 struct PolicyEvaluation {
   std::vector<EpisodeRow> episodes;  // one per env
   double max_length_s = 0;
@@ -38,6 +51,10 @@ struct PolicyEvaluation {
   // blind policy): what a noisy or EDS source costs in the closed loop.
   double heightmap_abs_sum = 0, heightmap_sum = 0;
   int64_t heightmap_cells = 0;
+  // The same error per cell, over all episodes and per terrain type (empty for a blind policy).
+  int grid_nx = 0, grid_ny = 0;
+  CellErrorSums cells;
+  std::map<std::string, CellErrorSums> cells_by_terrain;
 };
 
 // Runs config.env with num_envs = `episodes`. Throws std::runtime_error naming `checkpoint` when

@@ -16,6 +16,7 @@
 #include "app/checkpoint_config.h"
 #include "app/cli_checks.h"
 #include "app/commands/command.h"
+#include "app/plot/heightmap_error_plots.h"
 #include "app/policy_evaluation.h"
 #include "app/run_directory.h"
 #include "rl/checkpoint.h"
@@ -31,6 +32,39 @@ struct EvalOptions {
   bool json = false;
   std::string out;
 };
+
+nlohmann::json CellErrorJson(const CellErrorSums& cells) {
+  nlohmann::json mae = nlohmann::json::array(), bias = nlohmann::json::array();
+  const Eigen::VectorXd mae_cm = cells.MaeCm(), bias_cm = cells.BiasCm();
+  for (Eigen::Index k = 0; k < mae_cm.size(); ++k) {
+    mae.push_back(Round(mae_cm[k], 3));
+    bias.push_back(Round(bias_cm[k], 3));
+  }
+  return {{"steps", cells.samples}, {"mae_cm", mae}, {"bias_cm", bias}};
+}
+
+// Where in the grid the source errs: per-cell MAE and bias over all episodes and per terrain
+// type, in eval.json and as heightmap_error_cells.png (one row per group, shared colour ranges).
+void WriteCellErrors(const PolicyEvaluation& eval, const RunDirectory& run,
+                     nlohmann::json* result) {
+  nlohmann::json by_terrain = nlohmann::json::object();
+  std::vector<plot::CellErrorGroup> groups = {
+      {"all", eval.cells.MaeCm(), eval.cells.BiasCm()}};
+  for (const auto& [terrain, cells] : eval.cells_by_terrain) {
+    by_terrain[terrain] = CellErrorJson(cells);
+    groups.push_back({terrain, cells.MaeCm(), cells.BiasCm()});
+  }
+  (*result)["heightmap_error_cells"] = {
+      {"nx", eval.grid_nx},
+      {"ny", eval.grid_ny},
+      {"order", "index iy * nx + ix: ix forward from the rear edge, iy leftward from the right edge"},
+      {"all", CellErrorJson(eval.cells)},
+      {"by_terrain", by_terrain}};
+  plot::CellErrorGroupsFigure(groups, eval.grid_nx, eval.grid_ny,
+                              fmt::format("{} heightmap - ground truth per cell (forward up)",
+                                          eval.heightmap_source))
+      .SavePng(run.File("heightmap_error_cells.png"));
+}
 
 void RunEval(const EvalOptions& o) {
   AppConfig config = LoadCheckpointConfig(o.checkpoint, o.config, o.overrides);
@@ -75,6 +109,7 @@ void RunEval(const EvalOptions& o) {
   if (eval.heightmap_cells > 0) {
     result["heightmap_mae_cm"] = Round(100.0 * eval.heightmap_abs_sum / eval.heightmap_cells);
     result["heightmap_bias_cm"] = Round(100.0 * eval.heightmap_sum / eval.heightmap_cells);
+    WriteCellErrors(eval, run, &result);
   }
   result["by_terrain"] = per_terrain;
   nlohmann::json episodes = nlohmann::json::array();

@@ -42,6 +42,44 @@ Canvas CellErrorFigure(const Eigen::VectorXd& cell_mae_cm, const Eigen::VectorXd
   return RenderImageGrid(tiles, options);
 }
 
+Canvas CellErrorGroupsFigure(const std::vector<CellErrorGroup>& groups, int nx, int ny,
+                             const std::string& title) {
+  double mae_max = 0.0, bias_max = 0.0;
+  for (const CellErrorGroup& g : groups) {
+    CheckSize(g.cell_mae_cm.size(), nx, ny, "CellErrorGroupsFigure: cell_mae_cm");
+    CheckSize(g.cell_bias_cm.size(), nx, ny, "CellErrorGroupsFigure: cell_bias_cm");
+    mae_max = std::max(mae_max, g.cell_mae_cm.maxCoeff());
+    bias_max = std::max(bias_max, g.cell_bias_cm.cwiseAbs().maxCoeff());
+  }
+  // A source without error (the ground truth) still gets readable colour bars.
+  mae_max = std::max(mae_max, 0.1);
+  bias_max = std::max(bias_max, 0.1);
+  std::vector<ImageTile> tiles;
+  ImageGridOptions options;
+  options.title = title;
+  options.columns = 2;
+  options.max_tile_width = 240;
+  options.max_tile_height = 240;
+  for (const CellErrorGroup& g : groups) {
+    ImageTile mae;
+    mae.title = "MAE (cm)";
+    mae.image = HeightmapImage(g.cell_mae_cm, nx, ny);
+    mae.colormap = &Colormap::Magma();
+    mae.vmin = 0.0;
+    mae.vmax = mae_max;
+    ImageTile bias;
+    bias.title = "bias (cm)";
+    bias.image = HeightmapImage(g.cell_bias_cm, nx, ny);
+    bias.colormap = &Colormap::Diverging();
+    bias.vmin = -bias_max;
+    bias.vmax = bias_max;
+    tiles.push_back(std::move(mae));
+    tiles.push_back(std::move(bias));
+    options.row_labels.push_back(g.label);
+  }
+  return RenderImageGrid(tiles, options);
+}
+
 Canvas HeightmapComparisonFigure(const std::vector<HeightmapComparisonRow>& rows, int nx, int ny,
                                  const std::string& title) {
   std::vector<ImageTile> tiles;

@@ -17,6 +17,16 @@ namespace hmloco::plot {
 Canvas CellErrorFigure(const Eigen::VectorXd& cell_mae_cm, const Eigen::VectorXd& cell_bias_cm,
                        int nx, int ny, const std::string& title);
 
+struct CellErrorGroup {
+  std::string label;                         // drawn left of the row, e.g. a terrain type
+  Eigen::VectorXd cell_mae_cm, cell_bias_cm;  // (nx * ny) in grid order
+};
+
+// One row per group: "MAE (cm)" | "bias (cm)", every row on the same two colour ranges (MAE from
+// 0 to the largest cell of any group, bias symmetric about 0), so the rows compare by eye.
+Canvas CellErrorGroupsFigure(const std::vector<CellErrorGroup>& groups, int nx, int ny,
+                             const std::string& title);
+
 struct HeightmapComparisonRow {
   std::string label;             // drawn left of the row
   Eigen::VectorXf pred, target;  // (nx * ny) metres, grid order

@@ -54,14 +54,43 @@ TEST(Eval, ReportsTheClosedLoopHeightmapError) {
   EXPECT_EQ(exact["heightmap_mae_cm"].get<double>(), 0.0);
 
   const double std_m = 0.02;
+  const fs::path out = dir / "eval-noisy";
   const nlohmann::json noisy =
-      EvalJson(checkpoint, {"--set", "heightmap.source=noisy", "--set",
+      EvalJson(checkpoint, {"--out", out.string(), "--set", "heightmap.source=noisy", "--set",
                             "heightmap.noise.std=" + std::to_string(std_m)});
   EXPECT_EQ(noisy["heightmap_source"], "noisy");
   const double expected_cm = 100.0 * std_m * std::sqrt(2.0 / M_PI);  // 1.596 cm
   // ~4 envs x ~50 steps x 165 cells: the sample mean is within a few per cent.
   EXPECT_NEAR(noisy["heightmap_mae_cm"].get<double>(), expected_cm, 0.05 * expected_cm);
   EXPECT_NEAR(noisy["heightmap_bias_cm"].get<double>(), 0.0, 0.05);
+
+  // Per cell: every cell saw the same steps, so the cells' mean MAE is the overall MAE, and the
+  // noise is independent of the cell, so each cell's MAE is near the same expectation and its
+  // bias near zero, within 5 standard errors of a mean over `steps` samples (|N(0, s)| has a
+  // standard deviation of s * sqrt(1 - 2 / pi)).
+  const nlohmann::json& cells = noisy["heightmap_error_cells"];
+  const int nx = cells["nx"], ny = cells["ny"];
+  ASSERT_EQ(cells["all"]["mae_cm"].size(), static_cast<size_t>(nx * ny));
+  const double steps = cells["all"]["steps"].get<double>();
+  ASSERT_GT(steps, 50);
+  const double std_cm = 100.0 * std_m;
+  const double mae_tolerance = 5.0 * std_cm * std::sqrt(1.0 - 2.0 / M_PI) / std::sqrt(steps);
+  const double bias_tolerance = 5.0 * std_cm / std::sqrt(steps);
+  double mean_mae = 0.0;
+  for (int k = 0; k < nx * ny; ++k) {
+    const double mae = cells["all"]["mae_cm"][k], bias = cells["all"]["bias_cm"][k];
+    EXPECT_NEAR(mae, expected_cm, mae_tolerance) << "cell " << k << ", " << steps << " steps";
+    EXPECT_NEAR(bias, 0.0, bias_tolerance) << "cell " << k << ", " << steps << " steps";
+    mean_mae += mae / (nx * ny);
+  }
+  EXPECT_NEAR(mean_mae, noisy["heightmap_mae_cm"].get<double>(), 0.01);
+  int64_t steps_by_terrain = 0;
+  for (const auto& [terrain, c] : cells["by_terrain"].items()) {
+    EXPECT_TRUE(noisy["by_terrain"].contains(terrain)) << terrain;
+    steps_by_terrain += c["steps"].get<int64_t>();
+  }
+  EXPECT_EQ(steps_by_terrain, cells["all"]["steps"].get<int64_t>());
+  EXPECT_TRUE(fs::exists(out / "heightmap_error_cells.png"));
   fs::remove_all(dir);
 }
 

@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "app/plot/canvas.h"
+#include "app/plot/eval_cell_errors.h"
 #include "app/plot/font.h"
 #include "app/plot/image_grid.h"
 #include "app/plot/line_chart.h"
@@ -503,6 +505,70 @@ TEST(RunComparison, OneCurvePerRunPerSharedMetricAndPerTerrainType) {
     EXPECT_NE(std::string(e.what()).find((dir / "missing" / "metrics.csv").string()),
               std::string::npos) << e.what();
   }
+  fs::remove_all(dir);
+}
+
+// hmloco plot EVAL_DIR ...: the per-cell errors of eval.json, one row per evaluation; a file
+// without them, or with another grid, is an error naming the file and the field.
+TEST(EvalCellErrors, ReadsTheGridAndComparesEvaluations) {
+  const fs::path dir = TempDir("cells");
+  auto write_eval = [&](const std::string& name, int nx, int ny, double hot_cm) {
+    fs::create_directories(dir / name);
+    std::ostringstream mae, bias;
+    for (int k = 0; k < nx * ny; ++k) {
+      const double v = k == nx * ny - 1 ? hot_cm : 1.0;  // the front-left cell is hot
+      mae << (k ? "," : "") << v;
+      bias << (k ? "," : "") << -0.5 * v;
+    }
+    std::ostringstream json;
+    json << "{\"heightmap_error_cells\": {\"nx\": " << nx << ", \"ny\": " << ny
+         << ", \"all\": {\"steps\": 10, \"mae_cm\": [" << mae.str() << "], \"bias_cm\": ["
+         << bias.str() << "]}}}";
+    WriteFile(dir / name / "eval.json", json.str());
+  };
+  write_eval("eds", 3, 2, 6.0);
+  write_eval("noisy", 3, 2, 1.0);
+  write_eval("other_grid", 2, 2, 1.0);
+  WriteFile(dir / "blind.json", "{\"fall_rate\": 0.1}");
+  fs::create_directories(dir / "blind");
+  fs::copy_file(dir / "blind.json", dir / "blind" / "eval.json");
+
+  EXPECT_TRUE(IsEvalOutput((dir / "eds").string()));
+  EXPECT_TRUE(IsEvalOutput((dir / "eds" / "eval.json").string()));
+  EXPECT_FALSE(IsEvalOutput(dir.string()));
+  const EvalCellErrors e = ReadEvalCellErrors((dir / "eds").string());
+  EXPECT_EQ(e.nx, 3);
+  EXPECT_EQ(e.ny, 2);
+  EXPECT_EQ(e.all.label, "eds");
+  EXPECT_DOUBLE_EQ(e.all.cell_mae_cm[5], 6.0);
+  EXPECT_DOUBLE_EQ(e.all.cell_bias_cm[5], -3.0);
+  // Front-left is the top-left pixel of the top view (HeightmapImage).
+  EXPECT_FLOAT_EQ(HeightmapImage(e.all.cell_mae_cm, 3, 2)(0, 0), 6.0f);
+
+  const std::string one = (dir / "one.png").string(), two = (dir / "two.png").string();
+  WriteCellErrorComparison({(dir / "eds").string()}, {}, one);
+  WriteCellErrorComparison({(dir / "eds").string(), (dir / "noisy").string()}, {"EDS", "2 cm"},
+                           two);
+  EXPECT_GT(ReadPng(two).height, ReadPng(one).height);  // a row per evaluation
+
+  auto error_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::exception& ex) {
+      return std::string(ex.what());
+    }
+    return std::string("no error");
+  };
+  const std::string blind = error_of([&] { ReadEvalCellErrors((dir / "blind").string()); });
+  EXPECT_NE(blind.find((dir / "blind" / "eval.json").string()), std::string::npos) << blind;
+  EXPECT_NE(blind.find("heightmap_error_cells"), std::string::npos) << blind;
+  const std::string grids = error_of([&] {
+    WriteCellErrorComparison({(dir / "eds").string(), (dir / "other_grid").string()}, {}, two);
+  });
+  EXPECT_NE(grids.find("other_grid"), std::string::npos) << grids;
+  EXPECT_NE(grids.find("2 x 2"), std::string::npos) << grids;
+  EXPECT_THROW(WriteCellErrorComparison({(dir / "eds").string()}, {"a", "b"}, two),
+               std::invalid_argument);
   fs::remove_all(dir);
 }
 
