@@ -44,12 +44,15 @@ nlohmann::json CellErrorJson(const CellErrorSums& cells) {
 }
 
 // Where in the grid the source errs: per-cell MAE and bias over all episodes and per terrain
-// type, in eval.json and as heightmap_error_cells.png (one row per group, shared colour ranges).
+// type, in eval.json and as heightmap_error_cells.png (a row per type and one for all of them,
+// on shared colour ranges).
 void WriteCellErrors(const PolicyEvaluation& eval, const RunDirectory& run,
                      nlohmann::json* result) {
   nlohmann::json by_terrain = nlohmann::json::object();
-  std::vector<plot::CellErrorGroup> groups = {
-      {"all", eval.cells.MaeCm(), eval.cells.BiasCm()}};
+  std::vector<plot::CellErrorGroup> groups;
+  if (eval.cells_by_terrain.size() != 1) {  // one type: its row is the whole
+    groups.push_back({"all", eval.cells.MaeCm(), eval.cells.BiasCm()});
+  }
   for (const auto& [terrain, cells] : eval.cells_by_terrain) {
     by_terrain[terrain] = CellErrorJson(cells);
     groups.push_back({terrain, cells.MaeCm(), cells.BiasCm()});
@@ -61,7 +64,7 @@ void WriteCellErrors(const PolicyEvaluation& eval, const RunDirectory& run,
       {"all", CellErrorJson(eval.cells)},
       {"by_terrain", by_terrain}};
   plot::CellErrorGroupsFigure(groups, eval.grid_nx, eval.grid_ny,
-                              fmt::format("{} heightmap - ground truth per cell (forward up)",
+                              fmt::format("{} - exact heights, per cell (forward up)",
                                           eval.heightmap_source))
       .SavePng(run.File("heightmap_error_cells.png"));
 }

@@ -102,6 +102,12 @@ Canvas RenderImageGrid(const std::vector<ImageTile>& tiles, const ImageGridOptio
   for (int h : row_h) height += h;
   width += gap * (columns - 1);
   height += gap * (rows - 1);
+  // A title wider than the tiles widens the figure; the tiles are centred under it.
+  const int content_w = width;
+  if (!options.title.empty()) {
+    width = std::max(width, Canvas::TextWidth(options.title, s + 1) + 2 * margin + 2);
+  }
+  const int x0 = (width - content_w) / 2;
   Canvas canvas(width, height);
 
   if (!options.title.empty()) {
@@ -111,10 +117,10 @@ Canvas RenderImageGrid(const std::vector<ImageTile>& tiles, const ImageGridOptio
   int y = margin + figure_title_h;
   for (int r = 0; r < rows; ++r) {
     if (r < static_cast<int>(options.row_labels.size())) {
-      canvas.DrawText(margin + label_w - gap, y + title_h + (row_h[r] - title_h) / 2,
+      canvas.DrawText(x0 + margin + label_w - gap, y + title_h + (row_h[r] - title_h) / 2,
                       options.row_labels[r], kTextColor, s, HAlign::kRight, VAlign::kMiddle);
     }
-    int x = margin + label_w;
+    int x = x0 + margin + label_w;
     for (int c = 0; c < columns; ++c) {
       const int i = r * columns + c;
       if (i < n) {
