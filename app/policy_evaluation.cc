@@ -14,9 +14,11 @@ void CellErrorSums::Add(const Eigen::VectorXd& diff) {
   if (samples == 0) {
     abs_sum = Eigen::VectorXd::Zero(diff.size());
     sum = Eigen::VectorXd::Zero(diff.size());
+    large = Eigen::VectorXd::Zero(diff.size());
   }
   abs_sum += diff.cwiseAbs();
   sum += diff;
+  large += (diff.array().abs() > kLargeHeightmapErrorM).cast<double>().matrix();
   ++samples;
 }
 

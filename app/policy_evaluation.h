@@ -34,13 +34,22 @@ struct EpisodeRow {
 
 // The policy's heightmap minus the ground truth, summed per grid cell over live steps: where in
 // the robot-centric grid a noisy or EDS source errs (under the feet, ahead, at the sides).
+// A mean error hides the rare large one a foot depends on (a box edge one cell off reads 15 cm
+// wrong in that cell), so the share of errors beyond a third of a 15 cm riser is counted too.
+constexpr double kLargeHeightmapErrorM = 0.05;
+
 struct CellErrorSums {
-  Eigen::VectorXd abs_sum, sum;  // (num_points) in grid order (envs/heightmap/heightmap_grid.h)
-  int64_t samples = 0;           // live steps added
+  // (num_points) in grid order (envs/heightmap/heightmap_grid.h)
+  Eigen::VectorXd abs_sum, sum;
+  Eigen::VectorXd large;  // steps with |error| > kLargeHeightmapErrorM
+  int64_t samples = 0;    // live steps added
 
   void Add(const Eigen::VectorXd& diff);
   Eigen::VectorXd MaeCm() const { return 100.0 * abs_sum / static_cast<double>(samples); }
   Eigen::VectorXd BiasCm() const { return 100.0 * sum / static_cast<double>(samples); }
+  Eigen::VectorXd LargeErrorPercent() const {
+    return 100.0 * large / static_cast<double>(samples);
+  }
 };
 
 struct PolicyEvaluation {

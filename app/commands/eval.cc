@@ -34,33 +34,46 @@ struct EvalOptions {
 };
 
 nlohmann::json CellErrorJson(const CellErrorSums& cells) {
-  nlohmann::json mae = nlohmann::json::array(), bias = nlohmann::json::array();
+  nlohmann::json mae = nlohmann::json::array(), bias = nlohmann::json::array(),
+                 large = nlohmann::json::array();
   const Eigen::VectorXd mae_cm = cells.MaeCm(), bias_cm = cells.BiasCm();
+  const Eigen::VectorXd large_percent = cells.LargeErrorPercent();
   for (Eigen::Index k = 0; k < mae_cm.size(); ++k) {
     mae.push_back(Round(mae_cm[k], 3));
     bias.push_back(Round(bias_cm[k], 3));
+    large.push_back(Round(large_percent[k], 3));
   }
-  return {{"steps", cells.samples}, {"mae_cm", mae}, {"bias_cm", bias}};
+  return {{"steps", cells.samples},
+          {"mae_cm", mae},
+          {"bias_cm", bias},
+          {"large_error_percent", large},
+          {"large_error_percent_mean", Round(large_percent.mean(), 3)}};
 }
 
-// Where in the grid the source errs: per-cell MAE and bias over all episodes and per terrain
-// type, in eval.json and as heightmap_error_cells.png (a row per type and one for all of them,
-// on shared colour ranges).
+plot::CellErrorGroup Group(const std::string& label, const CellErrorSums& cells) {
+  return {label, cells.MaeCm(), cells.BiasCm(), cells.LargeErrorPercent(),
+          fmt::format("|error| > {:g} cm (%)", 100.0 * kLargeHeightmapErrorM)};
+}
+
+// Where in the grid the source errs: per-cell MAE, bias and share of large errors over all
+// episodes and per terrain type, in eval.json and as heightmap_error_cells.png (a row per type
+// and one for all of them, on shared colour ranges).
 void WriteCellErrors(const PolicyEvaluation& eval, const RunDirectory& run,
                      nlohmann::json* result) {
   nlohmann::json by_terrain = nlohmann::json::object();
   std::vector<plot::CellErrorGroup> groups;
   if (eval.cells_by_terrain.size() != 1) {  // one type: its row is the whole
-    groups.push_back({"all", eval.cells.MaeCm(), eval.cells.BiasCm()});
+    groups.push_back(Group("all", eval.cells));
   }
   for (const auto& [terrain, cells] : eval.cells_by_terrain) {
     by_terrain[terrain] = CellErrorJson(cells);
-    groups.push_back({terrain, cells.MaeCm(), cells.BiasCm()});
+    groups.push_back(Group(terrain, cells));
   }
   (*result)["heightmap_error_cells"] = {
       {"nx", eval.grid_nx},
       {"ny", eval.grid_ny},
       {"order", "index iy * nx + ix: ix forward from the rear edge, iy leftward from the right edge"},
+      {"large_error_m", kLargeHeightmapErrorM},
       {"all", CellErrorJson(eval.cells)},
       {"by_terrain", by_terrain}};
   plot::CellErrorGroupsFigure(groups, eval.grid_nx, eval.grid_ny,

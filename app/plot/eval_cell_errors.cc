@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 namespace hmloco::plot {
@@ -22,6 +23,12 @@ Eigen::VectorXd Cells(const nlohmann::json& values, int size, const std::string&
   Eigen::VectorXd v(size);
   for (int k = 0; k < size; ++k) v[k] = values[k].get<double>();
   return v;
+}
+
+std::string Compact(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
 }
 
 }  // namespace
@@ -57,6 +64,11 @@ EvalCellErrors ReadEvalCellErrors(const std::string& path) {
                             "heightmap_error_cells.all.mae_cm");
   r.all.cell_bias_cm = Cells(cells["all"].value("bias_cm", nlohmann::json()), size, file,
                              "heightmap_error_cells.all.bias_cm");
+  if (cells["all"].contains("large_error_percent")) {  // absent before it was counted
+    r.all.cell_large_percent = Cells(cells["all"]["large_error_percent"], size, file,
+                                     "heightmap_error_cells.all.large_error_percent");
+    r.all.large_title = "|error| > " + Compact(100.0 * cells.value("large_error_m", 0.05)) + " cm (%)";
+  }
   return r;
 }
 

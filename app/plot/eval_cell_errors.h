@@ -1,5 +1,5 @@
 // Where in the grid a heightmap source errs, compared across evaluations (hmloco plot EVAL_DIR
-// ...): one row of per-cell MAE and bias per evaluation, from the `heightmap_error_cells` that
+// ...): one row of per-cell MAE, bias and share of large errors per evaluation, from the `heightmap_error_cells` that
 // hmloco eval writes into eval.json, on shared colour ranges.
 #pragma once
 

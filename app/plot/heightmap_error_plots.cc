@@ -44,20 +44,27 @@ Canvas CellErrorFigure(const Eigen::VectorXd& cell_mae_cm, const Eigen::VectorXd
 
 Canvas CellErrorGroupsFigure(const std::vector<CellErrorGroup>& groups, int nx, int ny,
                              const std::string& title) {
-  double mae_max = 0.0, bias_max = 0.0;
+  double mae_max = 0.0, bias_max = 0.0, large_max = 0.0;
+  bool with_large = !groups.empty();
   for (const CellErrorGroup& g : groups) {
     CheckSize(g.cell_mae_cm.size(), nx, ny, "CellErrorGroupsFigure: cell_mae_cm");
     CheckSize(g.cell_bias_cm.size(), nx, ny, "CellErrorGroupsFigure: cell_bias_cm");
     mae_max = std::max(mae_max, g.cell_mae_cm.maxCoeff());
     bias_max = std::max(bias_max, g.cell_bias_cm.cwiseAbs().maxCoeff());
+    with_large = with_large && g.cell_large_percent.size() > 0;
+    if (g.cell_large_percent.size() > 0) {
+      CheckSize(g.cell_large_percent.size(), nx, ny, "CellErrorGroupsFigure: cell_large_percent");
+      large_max = std::max(large_max, g.cell_large_percent.maxCoeff());
+    }
   }
   // A source without error (the ground truth) still gets readable colour bars.
   mae_max = std::max(mae_max, 0.1);
   bias_max = std::max(bias_max, 0.1);
+  large_max = std::max(large_max, 0.1);
   std::vector<ImageTile> tiles;
   ImageGridOptions options;
   options.title = title;
-  options.columns = 2;
+  options.columns = with_large ? 3 : 2;
   options.max_tile_width = 240;
   options.max_tile_height = 240;
   for (const CellErrorGroup& g : groups) {
@@ -75,6 +82,15 @@ Canvas CellErrorGroupsFigure(const std::vector<CellErrorGroup>& groups, int nx, 
     bias.vmax = bias_max;
     tiles.push_back(std::move(mae));
     tiles.push_back(std::move(bias));
+    if (with_large) {
+      ImageTile large;
+      large.title = g.large_title;
+      large.image = HeightmapImage(g.cell_large_percent, nx, ny);
+      large.colormap = &Colormap::Magma();
+      large.vmin = 0.0;
+      large.vmax = large_max;
+      tiles.push_back(std::move(large));
+    }
     options.row_labels.push_back(g.label);
   }
   return RenderImageGrid(tiles, options);

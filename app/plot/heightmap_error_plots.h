@@ -20,10 +20,13 @@ Canvas CellErrorFigure(const Eigen::VectorXd& cell_mae_cm, const Eigen::VectorXd
 struct CellErrorGroup {
   std::string label;                         // drawn left of the row, e.g. a terrain type
   Eigen::VectorXd cell_mae_cm, cell_bias_cm;  // (nx * ny) in grid order
+  Eigen::VectorXd cell_large_percent;         // optional (empty: no tile): % of steps over a bound
+  std::string large_title;                    // its tile's title, e.g. "|error| > 5 cm (%)"
 };
 
-// One row per group: "MAE (cm)" | "bias (cm)", every row on the same two colour ranges (MAE from
-// 0 to the largest cell of any group, bias symmetric about 0), so the rows compare by eye.
+// One row per group: "MAE (cm)" | "bias (cm)" [| large errors (%)], every row on the same colour
+// ranges (MAE and the large-error share from 0 to the largest cell of any group, bias symmetric
+// about 0), so the rows compare by eye.
 Canvas CellErrorGroupsFigure(const std::vector<CellErrorGroup>& groups, int nx, int ny,
                              const std::string& title);
 

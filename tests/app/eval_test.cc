@@ -84,6 +84,13 @@ TEST(Eval, ReportsTheClosedLoopHeightmapError) {
     mean_mae += mae / (nx * ny);
   }
   EXPECT_NEAR(mean_mae, noisy["heightmap_mae_cm"].get<double>(), 0.01);
+  // |N(0, 2 cm)| > 5 cm in 2 (1 - Phi(2.5)) = 1.24 % of the cell-steps (5 standard errors of a
+  // share over steps x cells samples).
+  const double p_large = std::erfc(2.5 / std::sqrt(2.0));
+  const double large_tolerance = 5.0 * std::sqrt(p_large * (1 - p_large) / (steps * nx * ny));
+  EXPECT_EQ(cells["large_error_m"].get<double>(), 0.05);
+  EXPECT_NEAR(cells["all"]["large_error_percent_mean"].get<double>(), 100.0 * p_large,
+              100.0 * large_tolerance + 0.001);
   int64_t steps_by_terrain = 0;
   for (const auto& [terrain, c] : cells["by_terrain"].items()) {
     EXPECT_TRUE(noisy["by_terrain"].contains(terrain)) << terrain;

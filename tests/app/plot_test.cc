@@ -512,7 +512,8 @@ TEST(RunComparison, OneCurvePerRunPerSharedMetricAndPerTerrainType) {
 // without them, or with another grid, is an error naming the file and the field.
 TEST(EvalCellErrors, ReadsTheGridAndComparesEvaluations) {
   const fs::path dir = TempDir("cells");
-  auto write_eval = [&](const std::string& name, int nx, int ny, double hot_cm) {
+  auto write_eval = [&](const std::string& name, int nx, int ny, double hot_cm,
+                        bool with_large = true) {
     fs::create_directories(dir / name);
     std::ostringstream mae, bias;
     for (int k = 0; k < nx * ny; ++k) {
@@ -523,11 +524,13 @@ TEST(EvalCellErrors, ReadsTheGridAndComparesEvaluations) {
     std::ostringstream json;
     json << "{\"heightmap_error_cells\": {\"nx\": " << nx << ", \"ny\": " << ny
          << ", \"all\": {\"steps\": 10, \"mae_cm\": [" << mae.str() << "], \"bias_cm\": ["
-         << bias.str() << "]}}}";
+         << bias.str() << "]" << (with_large ? ", \"large_error_percent\": [" + mae.str() + "]" : "")
+         << "}}}";
     WriteFile(dir / name / "eval.json", json.str());
   };
   write_eval("eds", 3, 2, 6.0);
   write_eval("noisy", 3, 2, 1.0);
+  write_eval("before_large_errors", 3, 2, 1.0, /*with_large=*/false);
   write_eval("other_grid", 2, 2, 1.0);
   WriteFile(dir / "blind.json", "{\"fall_rate\": 0.1}");
   fs::create_directories(dir / "blind");
@@ -550,6 +553,14 @@ TEST(EvalCellErrors, ReadsTheGridAndComparesEvaluations) {
   WriteCellErrorComparison({(dir / "eds").string(), (dir / "noisy").string()}, {"EDS", "2 cm"},
                            two);
   EXPECT_GT(ReadPng(two).height, ReadPng(one).height);  // a row per evaluation
+  EXPECT_DOUBLE_EQ(e.all.cell_large_percent[5], 6.0);
+  EXPECT_EQ(e.all.large_title, "|error| > 5 cm (%)");
+  // An eval without the large-error share: its row, and so every row, has two tiles.
+  EXPECT_TRUE(ReadEvalCellErrors((dir / "before_large_errors").string())
+                  .all.cell_large_percent.size() == 0);
+  const CellErrorGroup old_eval = ReadEvalCellErrors((dir / "before_large_errors").string()).all;
+  EXPECT_LT(CellErrorGroupsFigure({e.all, old_eval}, 3, 2, "").width(),
+            CellErrorGroupsFigure({e.all, e.all}, 3, 2, "").width());
 
   auto error_of = [](auto&& f) {
     try {
