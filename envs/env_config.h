@@ -77,6 +77,10 @@ struct HeightmapNoiseConfig {
   double outlier_scale = 0.2;  // outlier magnitude (uniform in +-scale, m)
   double dropout_prob = 0.0;   // per-cell probability that a cell is missing
   double drift_std = 0.0;      // random-walk drift of the offset per control step (m)
+  // The grid sampled displaced in the robot's plane, per axis: a per-episode constant and a
+  // per-step jitter (m). Edges then sit a few cm off where they are, as a learned map's do.
+  double shift_std = 0.0;
+  double shift_jitter_std = 0.0;
 };
 
 struct HeightmapConfig {

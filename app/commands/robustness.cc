@@ -10,6 +10,7 @@
 //   drift     random-walk std after 1 s (m)             noise.drift_std = level / sqrt(steps per s)
 //   dropout   probability that a cell is missing        noise.dropout_prob
 //   outlier   probability of a +-outlier_scale outlier  noise.outlier_prob
+//   shift     per-episode planar grid displacement (m)  noise.shift_std (edges that many m off)
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -49,6 +50,7 @@ const std::map<std::string, std::vector<double>>& DefaultLevels() {
       {"drift", {0.0, 0.01, 0.02, 0.03, 0.05}},
       {"dropout", {0.0, 0.1, 0.2, 0.3, 0.5}},
       {"outlier", {0.0, 0.02, 0.05, 0.1, 0.2}},
+      {"shift", {0.0, 0.02, 0.04, 0.07, 0.1}},
   };
   return levels;
 }
@@ -67,6 +69,8 @@ void ApplyNoise(const std::string& kind, double level, double step_dt, Heightmap
     h->noise.dropout_prob = level;
   } else if (kind == "outlier") {
     h->noise.outlier_prob = level;
+  } else if (kind == "shift") {
+    h->noise.shift_std = level;
   }
 }
 
@@ -97,8 +101,9 @@ std::map<std::string, std::vector<double>> ResolveLevels(const RobustnessOptions
   for (const std::string& kind : o.kinds) {
     auto it = DefaultLevels().find(kind);
     if (it == DefaultLevels().end()) {
-      throw std::runtime_error("--kinds: unknown noise kind '" + kind +
-                               "'; known: dropout, drift, gaussian, offset, outlier");
+      std::string known;
+      for (const auto& [name, unused] : DefaultLevels()) known += (known.empty() ? "" : ", ") + name;
+      throw std::runtime_error("--kinds: unknown noise kind '" + kind + "'; known: " + known);
     }
     levels[kind] = it->second;
   }
@@ -116,7 +121,7 @@ std::map<std::string, std::vector<double>> ResolveLevels(const RobustnessOptions
 
 // The kinds whose level is a length (m); the others are per-cell probabilities.
 bool LevelInMetres(const std::string& kind) {
-  return kind == "gaussian" || kind == "offset" || kind == "drift";
+  return kind == "gaussian" || kind == "offset" || kind == "drift" || kind == "shift";
 }
 
 // One panel of `key` against the level for the kinds of one unit (metres or probability), so a

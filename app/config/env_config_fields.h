@@ -88,6 +88,10 @@ void Fields(V& v, HeightmapNoiseConfig& c) {
   v.Field("outlier_scale", &c.outlier_scale, Range{0.0, 10.0}, "outlier magnitude, uniform in +-scale (m)");
   v.Field("dropout_prob", &c.dropout_prob, Range{0.0, 1.0}, "per-cell probability of a missing cell");
   v.Field("drift_std", &c.drift_std, Range{0.0, 10.0}, "random-walk drift of the offset per control step (m)");
+  v.Field("shift_std", &c.shift_std, Range{0.0, 1.0},
+          "per-episode displacement of the sampled grid in the robot's plane, per axis (m)");
+  v.Field("shift_jitter_std", &c.shift_jitter_std, Range{0.0, 1.0},
+          "per-step displacement of the sampled grid on top of shift_std, per axis (m)");
 }
 
 template <typename V>

@@ -1,6 +1,7 @@
 #include "envs/heightmap/noisy_heightmap_source.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "envs/heightmap/ground_truth_heightmap_source.h"
@@ -38,19 +39,29 @@ NoisyHeightmapSource::NoisyHeightmapSource(const HeightmapContext& context) : co
   RequireNonNegative(noise_.outlier_scale, "outlier_scale");
   RequireProbability(noise_.dropout_prob, "dropout_prob");
   RequireNonNegative(noise_.drift_std, "drift_std");
+  RequireNonNegative(noise_.shift_std, "shift_std");
+  RequireNonNegative(noise_.shift_jitter_std, "shift_jitter_std");
 }
 
 void NoisyHeightmapSource::Allocate(const HeightmapContext& context) {
   context_ = context;
   rng_.clear();
   offset_.assign(context_.num_envs, 0.0);
+  shift_.assign(context_.num_envs, Eigen::Vector2d::Zero());
   for (int env = 0; env < context_.num_envs; ++env) {
     rng_.emplace_back(MixSeed(static_cast<uint64_t>(context_.seed) + env, kNoisyStream));
     Reset(env);  // every env starts with an offset, even before its first Reset
   }
 }
 
-void NoisyHeightmapSource::Reset(int env) { offset_[env] = noise_.offset_std * rng_[env].Normal(); }
+void NoisyHeightmapSource::Reset(int env) {
+  UniformRng& rng = rng_[env];
+  offset_[env] = noise_.offset_std * rng.Normal();
+  if (noise_.shift_std > 0.0) {
+    shift_[env].x() = noise_.shift_std * rng.Normal();
+    shift_[env].y() = noise_.shift_std * rng.Normal();
+  }
+}
 
 void NoisyHeightmapSource::Compute(Eigen::Ref<Eigen::MatrixXd> out) {
   const std::vector<RobotState>& states = *context_.states;
@@ -61,9 +72,18 @@ void NoisyHeightmapSource::Compute(Eigen::Ref<Eigen::MatrixXd> out) {
 #pragma omp parallel for schedule(static) num_threads(std::max(1, context_.threads))
   for (int env = 0; env < context_.num_envs; ++env) {
     double* v = base + env * stride;
-    SampleGroundTruthHeightmap(*context_.terrain, *context_.grid, config, states[env].base_pos_w,
-                               states[env].base_yaw, v);
     UniformRng& rng = rng_[env];
+    Eigen::Vector2d shift = shift_[env];
+    if (noise_.shift_jitter_std > 0.0) {
+      shift.x() += noise_.shift_jitter_std * rng.Normal();
+      shift.y() += noise_.shift_jitter_std * rng.Normal();
+    }
+    // Displacing the base in its own plane displaces every grid point; the base height stays.
+    const double yaw = states[env].base_yaw, c = std::cos(yaw), s = std::sin(yaw);
+    Eigen::Vector3d sample_at = states[env].base_pos_w;
+    sample_at.x() += c * shift.x() - s * shift.y();
+    sample_at.y() += s * shift.x() + c * shift.y();
+    SampleGroundTruthHeightmap(*context_.terrain, *context_.grid, config, sample_at, yaw, v);
     if (noise_.drift_std > 0.0) offset_[env] += noise_.drift_std * rng.Normal();
     const double offset = offset_[env];
     for (int i = 0; i < n; ++i) {

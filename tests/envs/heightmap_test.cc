@@ -331,6 +331,60 @@ TEST(NoisySource, DriftIsARandomWalkOfTheOffset) {
   EXPECT_NEAR(step_std, 0.01, 0.0015);
 }
 
+// The shift samples the exact heights at grid points displaced in the robot's plane: on a slope
+// the values are the ground truth at the displaced base, exactly; the displacement is per
+// episode (drawn at Reset) with the configured std, and the jitter moves it every step.
+TEST(NoisySource, ShiftSamplesTheTerrainAtADisplacedGrid) {
+  const TerrainMap terrain(SlopeTerrain());
+  HeightmapNoiseConfig noise;
+  noise.shift_std = 0.05;
+  const int num_envs = 400;
+  FlatWorld w(num_envs, noise);
+  w.context.terrain = &terrain;
+  const Eigen::Vector2d slope = terrain.TileCenter(1, 0);  // slope_up (column 0), top level
+  for (int i = 0; i < num_envs; ++i) {
+    w.states[i].base_pos_w = {slope.x() + 1.0 + 0.002 * i, slope.y() - 0.5, 0.9};
+    w.states[i].base_yaw = 0.01 * i;
+  }
+  auto source = w.Make("noisy");
+  auto* noisy = dynamic_cast<NoisyHeightmapSource*>(source.get());
+  ASSERT_NE(noisy, nullptr);
+  source->Compute(w.out);
+  const Eigen::MatrixXd first = w.out;
+  Eigen::VectorXd expected(w.grid.num_points()), exact(w.grid.num_points());
+  double sum2 = 0.0;
+  int differs = 0;
+  for (int i = 0; i < num_envs; ++i) {
+    const RobotState& st = w.states[i];
+    const Eigen::Vector2d d = noisy->shift(i);
+    sum2 += d.squaredNorm();
+    const double c = std::cos(st.base_yaw), s = std::sin(st.base_yaw);
+    const Eigen::Vector3d at = st.base_pos_w + Eigen::Vector3d(c * d.x() - s * d.y(),
+                                                               s * d.x() + c * d.y(), 0.0);
+    SampleGroundTruthHeightmap(terrain, w.grid, w.config, at, st.base_yaw, expected.data());
+    EXPECT_LT((w.out.col(i) - expected).cwiseAbs().maxCoeff(), 1e-12) << "env " << i;
+    SampleGroundTruthHeightmap(terrain, w.grid, w.config, st.base_pos_w, st.base_yaw,
+                               exact.data());
+    differs += (w.out.col(i) - exact).cwiseAbs().maxCoeff() > 1e-6;
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / (2 * num_envs)), 0.05, 0.005);  // per axis
+  // On the slope a displaced grid reads other heights (a grid wholly on the flat top does not).
+  EXPECT_GT(differs, num_envs / 2);
+  source->Compute(w.out);
+  EXPECT_EQ(w.out, first);  // no jitter: the same displacement all episode
+  const Eigen::Vector2d before = noisy->shift(3);
+  source->Reset(3);
+  EXPECT_NE(noisy->shift(3), before);
+
+  w.config.noise.shift_std = 0.0;
+  w.config.noise.shift_jitter_std = 0.03;
+  auto jittered = w.Make("noisy");
+  jittered->Compute(w.out);
+  const Eigen::MatrixXd a = w.out;
+  jittered->Compute(w.out);
+  EXPECT_NE(w.out, a);  // a new displacement every step
+}
+
 TEST(NoisySource, SameSeedSameValuesAnyThreadCount) {
   HeightmapNoiseConfig noise;
   noise.std = 0.02;
@@ -338,6 +392,8 @@ TEST(NoisySource, SameSeedSameValuesAnyThreadCount) {
   noise.outlier_prob = 0.05;
   noise.dropout_prob = 0.05;
   noise.drift_std = 0.002;
+  noise.shift_std = 0.03;
+  noise.shift_jitter_std = 0.01;
   auto run = [&](int threads, unsigned seed) {
     omp_set_num_threads(threads);
     FlatWorld w(16, noise, seed);
