@@ -139,8 +139,9 @@ void RunTrainEds(const TrainEdsOptions& o) {
       cfg.grid.nx, cfg.grid.ny, cfg.height_offset, cfg.height_scale, trainer->num_train_frames(),
       trainer->num_val_windows());
   const eds::EdsTrainConfig& c = settings.eds;
-  spdlog::info("AdamW lr {} wd {}, batch {} sequences, {} epochs, edge_weight {}", c.optim.lr,
-               c.optim.weight_decay, c.optim.batch_size, c.optim.epochs, c.loss.edge_weight);
+  spdlog::info("AdamW lr {} wd {}, batch {} sequences, {} epochs, pixel loss {}, edge_weight {}",
+               c.optim.lr, c.optim.weight_decay, c.optim.batch_size, c.optim.epochs, c.loss.pixel,
+               c.loss.edge_weight);
   if (comm.distributed()) {
     spdlog::info("data-parallel: {}, {} sequences per rank and batch", comm.Describe(),
                  c.optim.batch_size / comm.size());

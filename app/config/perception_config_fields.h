@@ -193,6 +193,8 @@ void Fields(V& v, eds::EdsTrainConfig& c) {
   v.Field("encode_chunk", &c.encode_chunk, Range{1, 1000000}, "frames per Encode call when caching latents");
   v.Field("depth_noise_copies", &c.depth_noise_copies, Range{0, 64}, "noisy encodings of each train frame's depth (the dataset camera's stereo noise; 0 = clean)");
   v.Section("loss", [&c](auto& l) {
+    l.Field("pixel", &c.loss.pixel, OneOf{{"mse", "l1"}},
+            "pixel-wise term: mse (the paper; blurs an uncertain edge) or l1 (keeps it a step)");
     l.Field("edge_weight", &c.loss.edge_weight, Range{0.0, 1e6}, "weight of the edge-aware L1 term");
   });
   v.Section("model", [&c](auto& m) {

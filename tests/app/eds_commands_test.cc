@@ -88,6 +88,8 @@ TEST(EdsTrainConfig, UnknownKeysAndBadValuesNameFileAndPath) {
   ExpectContains(LoadError(file), {file, "dataset"});
   std::ofstream(file) << "eds:\n  loss:\n    edge_weight: -1\n";
   ExpectContains(LoadError(file), {file, "eds.loss.edge_weight", "-1"});
+  std::ofstream(file) << "eds:\n  loss:\n    pixel: huber\n";
+  ExpectContains(LoadError(file), {file, "eds.loss.pixel", "huber"});
   std::ofstream(file) << "autoencoder:\n  depth:\n    conv_channels: [8, 8, 8]\n";
   ExpectContains(LoadError(file), {file, "autoencoder.depth.conv_channels", "4 entries"});
   ExpectContains(LoadError(DefaultEdsTrainConfigPath(), {"eds.plateau_factor=1.5"}),

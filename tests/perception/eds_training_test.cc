@@ -190,6 +190,17 @@ TEST(EdgeLoss, StepAgainstFlatPredictionCountsTheJumpPairs) {
   EXPECT_NEAR(v.total, 0.01, 1e-12);
 }
 
+// L1: the mean absolute error, whatever the sign; MSE is reported beside it as the metric.
+TEST(EdgeLoss, L1PixelTermIsTheMeanAbsoluteError) {
+  Eigen::MatrixXd pred(4, 1), target = Eigen::MatrixXd::Zero(4, 1);
+  pred << 0.1, -0.3, 0.0, 0.2;
+  const HeightmapLossValue v = HeightmapLoss<double>(pred, target, 2, 2, 0.0, nullptr,
+                                                     PixelLoss::kL1);
+  EXPECT_DOUBLE_EQ(v.pixel, 0.6 / 4);
+  EXPECT_DOUBLE_EQ(v.total, v.pixel);
+  EXPECT_DOUBLE_EQ(v.mse, (0.01 + 0.09 + 0.04) / 4);
+}
+
 TEST(EdgeLoss, GradientMatchesCentralDifferences) {
   const int nx = 5, ny = 4, n = 3;
   std::mt19937_64 rng(3);
@@ -199,9 +210,10 @@ TEST(EdgeLoss, GradientMatchesCentralDifferences) {
     pred.data()[i] = g(rng);
     target.data()[i] = g(rng);
   }
-  for (double weight : {0.0, 0.7}) {
+  for (const auto& [weight, pixel] : {std::pair{0.0, PixelLoss::kMse}, {0.7, PixelLoss::kMse},
+                                      {0.0, PixelLoss::kL1}, {0.7, PixelLoss::kL1}}) {
     Eigen::MatrixXd grad;
-    HeightmapLoss<double>(pred, target, nx, ny, weight, &grad);
+    HeightmapLoss<double>(pred, target, nx, ny, weight, &grad, pixel);
     ASSERT_EQ(grad.rows(), pred.rows());
     ASSERT_EQ(grad.cols(), pred.cols());
     // Random values: no difference is within 1e-6 of a kink of |.|, so the loss is smooth there.
@@ -210,10 +222,11 @@ TEST(EdgeLoss, GradientMatchesCentralDifferences) {
       Eigen::MatrixXd p = pred, m = pred;
       p.data()[i] += eps;
       m.data()[i] -= eps;
-      const double fd = (HeightmapLoss<double>(p, target, nx, ny, weight, nullptr).total -
-                         HeightmapLoss<double>(m, target, nx, ny, weight, nullptr).total) /
+      const double fd = (HeightmapLoss<double>(p, target, nx, ny, weight, nullptr, pixel).total -
+                         HeightmapLoss<double>(m, target, nx, ny, weight, nullptr, pixel).total) /
                         (2 * eps);
-      EXPECT_NEAR(grad.data()[i], fd, 1e-7) << "element " << i << ", weight " << weight;
+      EXPECT_NEAR(grad.data()[i], fd, 1e-7)
+          << "element " << i << ", weight " << weight << ", l1 " << (pixel == PixelLoss::kL1);
     }
   }
 }

@@ -54,27 +54,45 @@ double EdgeDifferenceL1Loss(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::D
 namespace hmloco::eds {
 
 struct HeightmapLossValue {
-  double total = 0, mse = 0, edge = 0;
+  double total = 0, mse = 0, pixel = 0, edge = 0;  // mse: always, as a metric
 };
 
-// The stage-2 objective: mean((pred - target)^2) + edge_weight * EdgeDifferenceL1Loss; grad
-// (when not null) = its derivative w.r.t. pred (resized). edge_weight 0 skips the edge term.
+// The pixel-wise term: the paper's MSE (the conditional mean: a stair edge the model is unsure
+// of comes out as a ramp), or L1 (the conditional median: the edge stays a step, on one side or
+// the other).
+enum class PixelLoss { kMse, kL1 };
+
+// The stage-2 objective: pixel term + edge_weight * EdgeDifferenceL1Loss; grad (when not null) =
+// its derivative w.r.t. pred (resized), with sign(0) = 0 for L1. edge_weight 0 skips the edge
+// term.
 template <typename Scalar>
 HeightmapLossValue HeightmapLoss(
     const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& pred,
     const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& target, int nx, int ny,
-    double edge_weight, Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>* grad) {
+    double edge_weight, Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>* grad,
+    PixelLoss pixel = PixelLoss::kMse) {
   using M = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   HeightmapLossValue v;
   const double count = static_cast<double>(pred.size());
-  v.mse = count > 0 ? (pred - target).template cast<double>().squaredNorm() / count : 0.0;
-  if (grad != nullptr) *grad = (pred - target) * static_cast<Scalar>(2.0 / std::max(count, 1.0));
+  const double inv = 1.0 / std::max(count, 1.0);
+  v.mse = count > 0 ? (pred - target).template cast<double>().squaredNorm() * inv : 0.0;
+  if (pixel == PixelLoss::kMse) {
+    v.pixel = v.mse;
+    if (grad != nullptr) *grad = (pred - target) * static_cast<Scalar>(2.0 * inv);
+  } else {
+    v.pixel = count > 0 ? (pred - target).template cast<double>().cwiseAbs().sum() * inv : 0.0;
+    if (grad != nullptr) {
+      *grad = (pred - target).unaryExpr([](Scalar d) {
+                return static_cast<Scalar>(d > 0 ? 1 : (d < 0 ? -1 : 0));
+              }) * static_cast<Scalar>(inv);
+    }
+  }
   if (edge_weight > 0) {
     M edge_grad;
     v.edge = EdgeDifferenceL1Loss<Scalar>(pred, target, nx, ny, grad ? &edge_grad : nullptr);
     if (grad != nullptr) *grad += edge_grad * static_cast<Scalar>(edge_weight);
   }
-  v.total = v.mse + edge_weight * v.edge;
+  v.total = v.pixel + edge_weight * v.edge;
   return v;
 }
 

@@ -21,6 +21,10 @@
 namespace hmloco::eds {
 namespace {
 
+PixelLoss PixelLossOf(const EdsLossConfig& loss) {
+  return loss.pixel == "l1" ? PixelLoss::kL1 : PixelLoss::kMse;
+}
+
 // The modality of an autoencoder file, checked against the dataset's image size.
 ModalityConfig CheckedModality(const ConvAutoencoder& ae, const std::string& name,
                                const std::string& file, const DatasetLayout& layout) {
@@ -248,7 +252,8 @@ EdsValMetrics EdsTrainer::Evaluate(EdsModel& model) {
     prev0_.setZero(cfg.num_points(), bc);
     const nn::Matrix& pred = model.ForwardSequence(latents_, state_, config_.seq_len, h0_, prev0_);
     const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(pred, target_, cfg.grid.nx, cfg.grid.ny,
-                                                           config_.loss.edge_weight, nullptr);
+                                                           config_.loss.edge_weight, nullptr,
+                                                           PixelLossOf(config_.loss));
     const double cols = static_cast<double>(pred.cols());
     m.loss += v.total * cols;
     m.mse += v.mse * cols;
@@ -313,8 +318,9 @@ TrainResult EdsTrainer::Train(const std::string& best_file, const EpochCallback&
       prev0_.setZero(cfg.num_points(), bc);
       const nn::Matrix& pred =
           model.ForwardSequence(latents_, state_, config_.seq_len, h0_, prev0_);
-      const HeightmapLossValue v = HeightmapLoss<nn::Scalar>(
-          pred, target_, cfg.grid.nx, cfg.grid.ny, config_.loss.edge_weight, &grad_);
+      const HeightmapLossValue v =
+          HeightmapLoss<nn::Scalar>(pred, target_, cfg.grid.nx, cfg.grid.ny,
+                                    config_.loss.edge_weight, &grad_, PixelLossOf(config_.loss));
       loss_sum += v.total * static_cast<double>(pred.cols());
       loss_cols += pred.cols();
       model.ZeroGrad();

@@ -95,6 +95,9 @@ void EdsTrainConfig::Validate(const std::string& path) const {
                       "needs frozen encoders (finetune_encoders: false): the noisy copies are "
                       "cached latents");
   }
+  if (loss.pixel != "mse" && loss.pixel != "l1") {
+    throw ConfigError(path + ".loss.pixel", "must be mse or l1, got '" + loss.pixel + "'");
+  }
   if (!(loss.edge_weight >= 0.0)) {
     throw ConfigError(path + ".loss.edge_weight",
                       "must be >= 0, got " + std::to_string(loss.edge_weight));

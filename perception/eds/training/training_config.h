@@ -55,11 +55,13 @@ struct AutoencoderTrainConfig {
   void Validate(const std::string& path) const;
 };
 
-// The stage-2 loss: pixel-wise MSE of the heightmap in metres (the paper), plus
-// edge_weight * the edge-aware term of edge_loss.h (L1 on the grid's x and y finite differences
-// of prediction vs target, in metres). 0 = plain MSE. At ~2 cm errors MSE is ~4e-4 m^2 and the
-// difference term ~1e-2 m, so weights around 0.01..0.05 make the two comparable.
+// The stage-2 loss: pixel-wise MSE of the heightmap in metres (the paper) or L1 (pixel: l1),
+// plus edge_weight * the edge-aware term of edge_loss.h (L1 on the grid's x and y finite
+// differences of prediction vs target, in metres). 0 = the pixel term alone. At ~2 cm errors MSE
+// is ~4e-4 m^2 and the difference term ~1e-2 m, so weights around 0.01..0.05 make the two
+// comparable (with pixel: l1, ~2e-2 m, weights near 1).
 struct EdsLossConfig {
+  std::string pixel = "mse";  // mse | l1
   double edge_weight = 0.0;
 };
 
