@@ -1,6 +1,9 @@
-# The config terrain_walk.h5 was trained with (also stored inside the .h5): stage 7's stumble arm,
-# configs/train/terrain_stage7_stumble10.yaml resolved, warm-started from terrain_walk_stage6.h5
-# (docs/benchmarks.md: "Stage 7").
+# The config terrain_walk.h5 was trained with (also stored inside the .h5): stage 11,
+# configs/train/terrain_stage11_long.yaml resolved, warm-started from
+# terrain_walk_stage7_stumble10.h5 (stage 7); the shipped weights are its iteration-1000 snapshot
+# (6.14M env steps), chosen among the run's snapshots on the five-column suite and confirmed on
+# fresh seeds (docs/benchmarks.md: "Stage 11"):
+#   hmloco export-policy --checkpoint runs/terrain-stage11-long/model_1000.h5 --out assets/policies/terrain_walk.h5
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
@@ -125,6 +128,9 @@ rewards:
   feet_stumble:
     weight: -10.0
     ratio: 2.0
+  feet_edge:
+    weight: -1.0e-6
+    drop: 0.07
 observations:
   policy:
     history: 1
@@ -173,9 +179,9 @@ ppo:
   entropy_coef: 0.003
   gamma: 0.99
   lam: 0.95
-  max_iterations: 2000
+  max_iterations: 10000
 runner:
-  name: terrain_stage7_stumble10
-  save_interval: 100
-  seed: 8
-  max_wall_clock_s: 0
+  name: terrain_stage11_long
+  save_interval: 1000
+  seed: 11
+  max_wall_clock_s: 6900

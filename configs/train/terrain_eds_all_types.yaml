@@ -7,7 +7,7 @@
 # eds-dagger2), built by the command in docs/results.md ("The policy-recorded datasets held no
 # stairs and no boxes"), and the run is
 #   hmloco train --config configs/train/terrain_eds_all_types.yaml \
-#     --init-from assets/policies/terrain_walk.h5
+#     --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 # The iteration count is the first fine-tune's (its 80-minute cap ended it at 803), so the two
 # compare at equal env steps (4.93M), from the same seed (10).
 defaults: [terrain_eds_dagger.yaml]

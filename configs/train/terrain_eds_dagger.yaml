@@ -7,7 +7,7 @@
 #   TERRAIN_COLUMNS=5 DAGGER_SAMPLES="8000 16000" EDS_MODELS=policy SUITES=gt \
 #     scripts/closed_loop_results.sh assets/policies/terrain_walk_stage6.h5 runs/closed-loop 20
 # and the run is
-#   hmloco train --config configs/train/terrain_eds_dagger.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_eds_dagger.yaml --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 # Same rewards and curriculum as the shipped walker's recipe (stage 7's stumble arm). An EDS-source
 # env step costs ~6x a ground-truth step, so the wall-clock cap, not max_iterations, ends the run.
 defaults: [terrain_stage7_stumble10.yaml]

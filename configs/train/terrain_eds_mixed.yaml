@@ -3,7 +3,7 @@
 # EDS, envs 128-255 the ground truth (heightmap.eds_env_share), so the walker trains on the EDS's
 # rounded stair edges without losing the sharp ones from view. Same wall-clock cap as the pure
 # EDS run; half the sensor cost buys more env steps in it.
-#   hmloco train --config configs/train/terrain_eds_mixed.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_eds_mixed.yaml --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 # Measured (docs/results.md, Closed loop): 9.19M steps in the 80 min; 36 % falls with the EDS vs
 # 18 % with the ground truth, a wider gap than the pure EDS fine-tune's 32 vs 24 %.
 # Evaluate it with --set heightmap.eds_env_share=1 (every env on the EDS), as

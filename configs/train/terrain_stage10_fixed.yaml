@@ -1,7 +1,7 @@
 # Stage 10 of the terrain walker (issue 9): the shipped walker trained at the evaluation's
 # difficulties instead of on the curriculum, one arm against stage 8's control
 # (configs/train/terrain_stage8.yaml: same start, rewards, shares, seed and iterations):
-#   hmloco train --config configs/train/terrain_stage10_fixed.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage10_fixed.yaml --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 # Why: the curriculum demotes a robot that survives 15 cm stairs up but climbs slowly (2.2 m of
 # the 5 m its command asks for in 20 s), so the stairs-up column sits at level 3-3.5 (~11 cm
 # risers) and trains little where the suite measures. Here every env draws one level of a

@@ -2,7 +2,7 @@
 # with the same shares and rewards) run about four times as long, to test whether the stairs need
 # more steps rather than another lever. Snapshots every 1000 iterations give a fall-rate curve
 # against env steps, and the 2000-iteration snapshot is a second seed of stage 8's control:
-#   hmloco train --config configs/train/terrain_stage11_long.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage11_long.yaml --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 defaults: [terrain_stage8.yaml]
 
 ppo:

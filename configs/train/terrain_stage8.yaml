@@ -1,7 +1,7 @@
-# Stage 8 of the terrain walker: the shipped stage-7 walker (assets/policies/terrain_walk.h5,
+# Stage 8 of the terrain walker: the shipped stage-7 walker (assets/policies/terrain_walk_stage7_stumble10.h5,
 # the stumble arm at -10) continued with the same shares and rewards for 2000 iterations, the
 # control of an equal-step pair with configs/train/terrain_stage8_edge.yaml:
-#   hmloco train --config configs/train/terrain_stage8.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage8.yaml --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 # feet_edge is logged at a weight too small to shape anything, so metrics.csv shows how often the
 # control's stance feet straddle a riser or box edge: reward/feet_edge / -1e-6 = foot-seconds per
 # episode.

@@ -5,7 +5,7 @@
 # ~11 cm (docs/terrain.md, "Where the walker falls on stairs"); at 0.25 only a robot under a
 # quarter of the asked distance is demoted, so slow climbers keep practising their riser. Same
 # policy, seed and iteration count as the control:
-#   hmloco train --config configs/train/terrain_stage8_demote.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage8_demote.yaml --init-from assets/policies/terrain_walk_stage7_stumble10.h5
 # Its curriculum levels are not comparable with the control's (a looser demotion raises them
 # by itself): the arms are compared on the evaluation suite.
 defaults: [terrain_stage8.yaml]
