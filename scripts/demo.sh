@@ -22,8 +22,8 @@ build/hmloco eval --checkpoint assets/policies/flat_walk.h5 --episodes 20 --out 
 build/hmloco render --checkpoint assets/policies/flat_walk.h5 --out "$shipped/flat_walk.mp4" \
   --seconds 10 --strip "$shipped/flat_walk_strip.png"
 # A pyramid slope rising 0.3 on a one-tile map (renders fast), where the terrain walker climbs
-# (1 % falls in the five-column 100-episode suite; 15 cm stairs up still 27 %, stairs down
-# 10 %, docs/results.md).
+# (2 % falls in the five-column 500-episode suite; 15 cm stairs up still 13 %, stairs down
+# 12 %, docs/benchmarks.md "Stage 11").
 slope=(--set terrain.types=[slope_up] --set terrain.num_levels=1 --set terrain.slope_rise_min=0.3
        --set terrain.slope_rise_max=0.3 --set terrain.curriculum=false --set "terrain.type_shares=[]")
 build/hmloco eval --checkpoint assets/policies/terrain_walk.h5 --episodes 20 \
