@@ -60,8 +60,10 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
   // noisy or EDS source costs in the closed loop (0 for the ground-truth source).
   const bool has_heightmap = env->spec().heightmap_enabled;
   const double max_length_s = env->max_episode_steps() * env->step_dt();
-  double heightmap_abs_sum = 0.0, heightmap_sum = 0.0;
-  int64_t heightmap_cells = 0;
+  // Each env's accumulator, resolved once: no name lookup per step.
+  std::vector<CellErrorSums*> terrain_cells(n);
+  for (int i = 0; i < n; ++i) terrain_cells[i] = &result.cells_by_terrain[rows[i].terrain];
+  Eigen::VectorXd diff(env->spec().heightmap_grid.num_points());  // (num_points)
   int remaining = n;
   for (int step = 0; remaining > 0 && step <= env->max_episode_steps() + 1; ++step) {
     // Errors of the step about to be taken are measured on the state it produces; the terminal
@@ -88,12 +90,9 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
       ground(live_steps[i] % window, i) = ground_under(i);
       ++live_steps[i];
       if (has_heightmap) {
-        const Eigen::VectorXd diff = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
-        heightmap_abs_sum += diff.cwiseAbs().sum();
-        heightmap_sum += diff.sum();
-        heightmap_cells += diff.size();
+        diff.noalias() = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
         result.cells.Add(diff);
-        result.cells_by_terrain[r.terrain].Add(diff);
+        terrain_cells[i]->Add(diff);
       }
       const RobotState& s = env->state(i);
       r.lin_err += env->step_dt() * std::hypot(s.command.vx - s.base_lin_vel_b.x(),
@@ -110,9 +109,6 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
 
   result.episodes = std::move(rows);
   result.max_length_s = max_length_s;
-  result.heightmap_abs_sum = heightmap_abs_sum;
-  result.heightmap_sum = heightmap_sum;
-  result.heightmap_cells = heightmap_cells;
   return result;
 }
 

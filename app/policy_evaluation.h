@@ -56,14 +56,17 @@ struct PolicyEvaluation {
   std::vector<EpisodeRow> episodes;  // one per env
   double max_length_s = 0;
   std::string heightmap_source;      // empty for a blind policy
-  // The policy's heightmap minus the ground truth over every live step and cell (0 cells for a
-  // blind policy): what a noisy or EDS source costs in the closed loop.
-  double heightmap_abs_sum = 0, heightmap_sum = 0;
-  int64_t heightmap_cells = 0;
-  // The same error per cell, over all episodes and per terrain type (empty for a blind policy).
+  // The policy's heightmap minus the ground truth over every live step, per cell, over all
+  // episodes and per terrain type (no samples for a blind policy): what a noisy or EDS source
+  // costs in the closed loop, and where in the grid.
   int grid_nx = 0, grid_ny = 0;
   CellErrorSums cells;
   std::map<std::string, CellErrorSums> cells_by_terrain;
+
+  bool has_heightmap_error() const { return cells.samples > 0; }
+  // Over every step and cell (each cell has the same steps, so the mean of the cells' figures).
+  double HeightmapMaeCm() const { return cells.MaeCm().mean(); }
+  double HeightmapBiasCm() const { return cells.BiasCm().mean(); }
 };
 
 // Runs config.env with num_envs = `episodes`. Throws std::runtime_error naming `checkpoint` when

@@ -52,7 +52,7 @@ nlohmann::json CellErrorJson(const CellErrorSums& cells) {
 
 plot::CellErrorGroup Group(const std::string& label, const CellErrorSums& cells) {
   return {label, cells.MaeCm(), cells.BiasCm(), cells.LargeErrorPercent(),
-          fmt::format("|error| > {:g} cm (%)", 100.0 * kLargeHeightmapErrorM)};
+          plot::LargeErrorTitle(kLargeHeightmapErrorM)};
 }
 
 // Where in the grid the source errs: per-cell MAE, bias and share of large errors over all
@@ -122,9 +122,9 @@ void RunEval(const EvalOptions& o) {
   if (config.env.heightmap.source == "eds") {
     result["eds_env_share"] = config.env.heightmap.eds_env_share;
   }
-  if (eval.heightmap_cells > 0) {
-    result["heightmap_mae_cm"] = Round(100.0 * eval.heightmap_abs_sum / eval.heightmap_cells);
-    result["heightmap_bias_cm"] = Round(100.0 * eval.heightmap_sum / eval.heightmap_cells);
+  if (eval.has_heightmap_error()) {
+    result["heightmap_mae_cm"] = Round(eval.HeightmapMaeCm());
+    result["heightmap_bias_cm"] = Round(eval.HeightmapBiasCm());
     WriteCellErrors(eval, run, &result);
   }
   result["by_terrain"] = per_terrain;

@@ -168,9 +168,9 @@ void RunRobustness(const RobustnessOptions& o) {
           EvaluatePolicy(noisy, *policy, info.contract, o.episodes, o.checkpoint);
       nlohmann::json row = SummarizeByTerrain(e.episodes);
       row["level"] = level;
-      if (e.heightmap_cells > 0) {
-        row["heightmap_mae_cm"] = Round(100.0 * e.heightmap_abs_sum / e.heightmap_cells);
-        row["heightmap_bias_cm"] = Round(100.0 * e.heightmap_sum / e.heightmap_cells);
+      if (e.has_heightmap_error()) {
+        row["heightmap_mae_cm"] = Round(e.HeightmapMaeCm());
+        row["heightmap_bias_cm"] = Round(e.HeightmapBiasCm());
       }
       const nlohmann::json& all = row["all"];
       spdlog::info("{} {:.3g}: fall rate {:.1f}% [{:.1f}, {:.1f}], lin {:.3f}, ang {:.3f}, "

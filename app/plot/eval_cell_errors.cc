@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 namespace hmloco::plot {
@@ -23,12 +22,6 @@ Eigen::VectorXd Cells(const nlohmann::json& values, int size, const std::string&
   Eigen::VectorXd v(size);
   for (int k = 0; k < size; ++k) v[k] = values[k].get<double>();
   return v;
-}
-
-std::string Compact(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
 }
 
 }  // namespace
@@ -67,7 +60,7 @@ EvalCellErrors ReadEvalCellErrors(const std::string& path) {
   if (cells["all"].contains("large_error_percent")) {  // absent before it was counted
     r.all.cell_large_percent = Cells(cells["all"]["large_error_percent"], size, file,
                                      "heightmap_error_cells.all.large_error_percent");
-    r.all.large_title = "|error| > " + Compact(100.0 * cells.value("large_error_m", 0.05)) + " cm (%)";
+    r.all.large_title = LargeErrorTitle(cells.value("large_error_m", 0.05));
   }
   return r;
 }

@@ -42,6 +42,10 @@ Canvas CellErrorFigure(const Eigen::VectorXd& cell_mae_cm, const Eigen::VectorXd
   return RenderImageGrid(tiles, options);
 }
 
+std::string LargeErrorTitle(double bound_m) {
+  return fmt::format("|error| > {:g} cm (%)", 100.0 * bound_m);
+}
+
 Canvas CellErrorGroupsFigure(const std::vector<CellErrorGroup>& groups, int nx, int ny,
                              const std::string& title) {
   double mae_max = 0.0, bias_max = 0.0, large_max = 0.0;

@@ -24,6 +24,9 @@ struct CellErrorGroup {
   std::string large_title;                    // its tile's title, e.g. "|error| > 5 cm (%)"
 };
 
+// The large-error tile's title for a bound in metres: "|error| > 5 cm (%)".
+std::string LargeErrorTitle(double bound_m);
+
 // One row per group: "MAE (cm)" | "bias (cm)" [| large errors (%)], every row on the same colour
 // ranges (MAE and the large-error share from 0 to the largest cell of any group, bias symmetric
 // about 0), so the rows compare by eye.
