@@ -79,6 +79,37 @@ TEST(EnvConfigFields, WrittenYamlReadsBackToTheSameConfig) {
   }
 }
 
+// Every shipped training recipe loads (a key that a refactor renamed breaks the recipe, not
+// only the run that next uses it), and the arms of one study differ only in their lever.
+TEST(AppConfigFiles, EveryShippedTrainConfigLoads) {
+  int loaded = 0;
+  for (const auto& entry : fs::directory_iterator(hmloco::testing::RepoPath("configs/train"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(LoadAppConfig(entry.path().string(), {})) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 29);
+}
+
+TEST(AppConfigFiles, StageTwelveArmsDifferFromTheirControlOnlyInSymmetry) {
+  const auto rows = [](const std::string& name) {
+    return Rows(LoadAppConfig(hmloco::testing::RepoPath("configs/train/" + name + ".yaml"), {}));
+  };
+  const std::vector<FieldRow> control = rows("terrain_stage12_control");
+  for (const std::string arm : {"terrain_stage12_symmetry", "terrain_stage12_mirror_loss"}) {
+    const std::vector<FieldRow> other = rows(arm);
+    ASSERT_EQ(other.size(), control.size());
+    std::vector<std::string> differing;
+    for (size_t i = 0; i < control.size(); ++i) {
+      if (other[i].value != control[i].value) differing.push_back(control[i].key);
+    }
+    ASSERT_FALSE(differing.empty()) << arm;
+    for (const std::string& key : differing) {
+      EXPECT_TRUE(key.rfind("symmetry.", 0) == 0 || key == "runner.name") << arm << ": " << key;
+    }
+  }
+}
+
 // A ranged field of the table: its bounds parsed back from the constraint text "[min, max]".
 bool RangeOf(const FieldRow& row, double* lo, double* hi) {
   if (row.constraint.empty() || row.constraint[0] != '[') return false;
