@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -91,22 +92,59 @@ TEST(AppConfigFiles, EveryShippedTrainConfigLoads) {
   EXPECT_GE(loaded, 29);
 }
 
-TEST(AppConfigFiles, StageTwelveArmsDifferFromTheirControlOnlyInSymmetry) {
-  const auto rows = [](const std::string& name) {
-    return Rows(LoadAppConfig(hmloco::testing::RepoPath("configs/train/" + name + ".yaml"), {}));
+// The keys whose values differ between two resolved configs: the field tables' scalars, and
+// the lists the tables do not spell out (one key per reward term, the observation terms whole)
+// from the written env config.
+std::vector<std::string> DifferingKeys(const AppConfig& a, const AppConfig& b) {
+  const std::vector<FieldRow> ra = Rows(a), rb = Rows(b);
+  EXPECT_EQ(ra.size(), rb.size());
+  std::vector<std::string> keys;
+  for (size_t i = 0; i < std::min(ra.size(), rb.size()); ++i) {
+    if (ra[i].value != rb[i].value) keys.push_back(ra[i].key);
+  }
+  const YAML::Node ya = WriteEnvConfig(a.env), yb = WriteEnvConfig(b.env);
+  std::map<std::string, std::string> rewards_a, rewards_b;
+  for (const auto& r : ya["rewards"]) rewards_a[r.first.as<std::string>()] = YamlText(r.second);
+  for (const auto& r : yb["rewards"]) rewards_b[r.first.as<std::string>()] = YamlText(r.second);
+  for (const auto& [name, text] : rewards_a) {
+    if (!rewards_b.count(name) || rewards_b[name] != text) keys.push_back("rewards." + name);
+  }
+  for (const auto& [name, text] : rewards_b) {
+    if (!rewards_a.count(name)) keys.push_back("rewards." + name);
+  }
+  if (YamlText(ya["observations"]) != YamlText(yb["observations"])) keys.push_back("observations");
+  return keys;
+}
+
+// A study's arm against its equal-step control: only the lever (keys under one of `levers`) and
+// the run's name may differ, so the comparison in docs/benchmarks.md measures the lever alone.
+TEST(AppConfigFiles, StudyArmsDifferFromTheirControlOnlyInTheirLever) {
+  struct Arm {
+    std::string control, arm;
+    std::vector<std::string> levers;  // key prefixes
   };
-  const std::vector<FieldRow> control = rows("terrain_stage12_control");
-  for (const std::string arm : {"terrain_stage12_symmetry", "terrain_stage12_mirror_loss"}) {
-    const std::vector<FieldRow> other = rows(arm);
-    ASSERT_EQ(other.size(), control.size());
-    std::vector<std::string> differing;
-    for (size_t i = 0; i < control.size(); ++i) {
-      if (other[i].value != control[i].value) differing.push_back(control[i].key);
+  const std::vector<Arm> arms = {
+      {"terrain_stage12_control", "terrain_stage12_symmetry", {"symmetry."}},
+      {"terrain_stage12_control", "terrain_stage12_mirror_loss", {"symmetry."}},
+      {"terrain_stage8", "terrain_stage8_edge", {"rewards.feet_edge"}},
+      {"terrain_stage8", "terrain_stage8_demote", {"terrain.demote_fraction"}},
+      {"terrain_stage8", "terrain_stage9_wide", {"policy.actor_hidden_dims", "policy.critic_hidden_dims"}},
+      {"terrain_stage7", "terrain_stage7_stumble", {"rewards.feet_stumble"}},
+      {"terrain_stage6", "terrain_stage6_lookahead", {"rewards.feet_swing_height"}},
+  };
+  const auto load = [](const std::string& name) {
+    return LoadAppConfig(hmloco::testing::RepoPath("configs/train/" + name + ".yaml"), {});
+  };
+  for (const Arm& a : arms) {
+    const std::vector<std::string> keys = DifferingKeys(load(a.control), load(a.arm));
+    bool lever_differs = false;
+    for (const std::string& key : keys) {
+      bool is_lever = false;
+      for (const std::string& prefix : a.levers) is_lever |= key.rfind(prefix, 0) == 0;
+      lever_differs |= is_lever;
+      EXPECT_TRUE(is_lever || key == "runner.name") << a.arm << " against " << a.control << ": " << key;
     }
-    ASSERT_FALSE(differing.empty()) << arm;
-    for (const std::string& key : differing) {
-      EXPECT_TRUE(key.rfind("symmetry.", 0) == 0 || key == "runner.name") << arm << ": " << key;
-    }
+    EXPECT_TRUE(lever_differs) << a.arm << ": its lever is the same as " << a.control << "'s";
   }
 }
 
