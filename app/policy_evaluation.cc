@@ -43,11 +43,19 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
     rows[i].level = env->curriculum().level(i);
   }
   std::vector<char> finished(n, 0);
-  // Terrain height under each base over the last second, a ring per env: (window x n).
+  // Terrain height under each base over the last two seconds, a ring per env: (2 window x n).
+  // The last second holds the fall itself (a robot that tumbles back down the steps it was
+  // climbing reads as descending); the second before it says what the robot was doing.
   const int window = std::max(1, static_cast<int>(std::lround(1.0 / env->step_dt())));
-  Eigen::MatrixXd ground(window, n);
+  const int ring = 2 * window;
+  Eigen::MatrixXd ground(ring, n);
   std::vector<int> live_steps(n, 1);  // entries written into the ring, the spawn's included
   std::vector<Eigen::Vector2d> spawn(n), last_xy(n);
+  // The ring's entry `back` steps before env i's last one (the spawn's while the episode is
+  // shorter than that).
+  auto ground_back = [&](int i, int back) {
+    return ground(std::max(0, live_steps[i] - 1 - back) % ring, i);
+  };
   auto ground_under = [&](int i) {
     const Eigen::Vector3d& p = env->state(i).base_pos_w;
     return env->terrain().Height(p.x(), p.y());
@@ -80,14 +88,13 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
         r.fell = env->time_outs()[i] == 0;
         r.off_terrain = !r.fell && r.length_s < max_length_s - 0.5 * env->step_dt();
         r.level_after = env->curriculum().level(i);
-        const int last = (live_steps[i] - 1) % window;
-        const int second_before = live_steps[i] >= window ? live_steps[i] % window : 0;
         r.distance_m = (last_xy[i] - spawn[i]).norm();
-        r.rise_last_s_m = ground(last, i) - ground(second_before, i);
+        r.rise_last_s_m = ground_back(i, 0) - ground_back(i, window - 1);
+        r.rise_second_before_m = ground_back(i, window - 1) - ground_back(i, ring - 1);
         continue;
       }
       last_xy[i] = env->state(i).base_pos_w.head<2>();
-      ground(live_steps[i] % window, i) = ground_under(i);
+      ground(live_steps[i] % ring, i) = ground_under(i);
       ++live_steps[i];
       if (has_heightmap) {
         diff.noalias() = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);

@@ -27,9 +27,10 @@ struct EpisodeRow {
   bool off_terrain = false;  // walked off the tile grid (a truncation, not a fall)
   // Where the episode ended, from its last live state: the base's horizontal distance from its
   // spawn point (the curriculum's D), and the terrain height under the base then minus one
-  // second before (> 0 climbing, < 0 descending): on a stairs tile, whether falls come going up
-  // its steps or down into the next tile.
-  double distance_m = 0, rise_last_s_m = 0;
+  // second before (> 0 climbing, < 0 descending), and the same rise over the second before that
+  // one: a fall takes most of its last second, so the earlier window tells a robot that was
+  // walking down the steps from one that tumbled back down the steps it was climbing.
+  double distance_m = 0, rise_last_s_m = 0, rise_second_before_m = 0;
 };
 
 // The policy's heightmap minus the ground truth, summed per grid cell over live steps: where in

@@ -2,8 +2,8 @@
 # Evaluates a policy on the terrain walker's suite, one terrain type at one difficulty each
 # (docs/terrain.md): stairs up and down with 15 cm risers, slopes rising 0.3, boxes 15 cm, rough
 # 8 cm, and the flat tile type; 20 episodes of 20 s each by default. Writes OUT/<terrain>/eval.json
-# and prints a markdown table (fall rate with its 95 % interval, falls while climbing or
-# descending, how far the robots that lasted 20 s got from their spawn point, tracking errors).
+# and prints a markdown table (fall rate with its 95 % interval, falls of robots that were
+# climbing or descending the second before, how far the robots that lasted 20 s got from their spawn point, tracking errors).
 # Usage: scripts/terrain_eval.sh POLICY.h5 OUT_DIR [EPISODES] [--set ...]
 # (HMLOCO=path/to/hmloco picks another binary, e.g. a copy that a rebuild cannot replace mid-run)
 # TERRAIN_COLUMNS=N lays N columns of the terrain side by side (default 1: one 8 m tile wide,
@@ -50,9 +50,12 @@ for n in names:
     j = json.load(open(f"{out}/{n}/eval.json"))
     lo, hi = j["fall_rate_ci95"]
     rows = j["per_episode"]
-    # The terrain under the base rose / fell more than 5 cm over the fall's last second.
-    climbing = sum(r["fell"] and r["rise_last_s_m"] > 0.05 for r in rows)
-    descending = sum(r["fell"] and r["rise_last_s_m"] < -0.05 for r in rows)
+    # The terrain under the base rose / fell more than 5 cm over the second before the fall's
+    # last one (the last second is the fall itself: a robot tumbling back down the steps it was
+    # climbing reads as descending there). Evaluations written before that field: the last.
+    rise = lambda r: r.get("rise_second_before_m", r["rise_last_s_m"])
+    climbing = sum(r["fell"] and rise(r) > 0.05 for r in rows)
+    descending = sum(r["fell"] and rise(r) < -0.05 for r in rows)
     survivors = [r["distance_m"] for r in rows if not r["fell"] and not r["off_terrain"]]
     distance = f"{sum(survivors) / len(survivors):.2f}" if survivors else "-"
     print(f"| {n} | {j['episodes']} | {100*j['fall_rate']:.0f} % [{100*lo:.0f}, {100*hi:.0f}] | "

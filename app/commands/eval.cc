@@ -138,6 +138,7 @@ void RunEval(const EvalOptions& o) {
                         {"length_s", Round(r.length_s)},
                         {"distance_m", Round(r.distance_m)},
                         {"rise_last_s_m", Round(r.rise_last_s_m)},
+                        {"rise_second_before_m", Round(r.rise_second_before_m)},
                         {"return", Round(r.return_sum)},
                         {"lin_vel_error", Round(r.lin_err)},
                         {"ang_vel_error", Round(r.ang_err)}});

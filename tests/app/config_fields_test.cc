@@ -117,13 +117,18 @@ std::vector<std::string> DifferingKeys(const AppConfig& a, const AppConfig& b) {
 }
 
 // A study's arm against its equal-step control: only the lever (keys under one of `levers`) and
-// the run's name may differ, so the comparison in docs/benchmarks.md measures the lever alone.
+// the run's name may differ, so the comparison in docs/benchmarks.md measures the lever alone;
+// and both spend the same env steps (a batch lever changes the iterations to keep them).
 TEST(AppConfigFiles, StudyArmsDifferFromTheirControlOnlyInTheirLever) {
   struct Arm {
     std::string control, arm;
     std::vector<std::string> levers;  // key prefixes
   };
   const std::vector<Arm> arms = {
+      {"terrain_stage12_control", "terrain_stage14_batch",
+       {"env.num_envs", "ppo.max_iterations", "runner.save_interval"}},
+      {"terrain_stage12_control", "terrain_stage14_small_steps", {"ppo.desired_kl", "ppo.min_lr"}},
+      {"terrain_stage12_control", "terrain_stage13_descent_share", {"terrain.type_shares"}},
       {"terrain_stage12_control", "terrain_stage12_symmetry", {"symmetry."}},
       {"terrain_stage12_control", "terrain_stage12_mirror_loss", {"symmetry."}},
       {"terrain_stage8", "terrain_stage8_edge", {"rewards.feet_edge"}},
@@ -135,8 +140,13 @@ TEST(AppConfigFiles, StudyArmsDifferFromTheirControlOnlyInTheirLever) {
   const auto load = [](const std::string& name) {
     return LoadAppConfig(hmloco::testing::RepoPath("configs/train/" + name + ".yaml"), {});
   };
+  const auto env_steps = [](const AppConfig& c) {
+    return static_cast<int64_t>(c.env.num_envs) * c.ppo.num_steps_per_env * c.ppo.max_iterations;
+  };
   for (const Arm& a : arms) {
-    const std::vector<std::string> keys = DifferingKeys(load(a.control), load(a.arm));
+    const AppConfig control = load(a.control), arm = load(a.arm);
+    EXPECT_EQ(env_steps(arm), env_steps(control)) << a.arm << " against " << a.control;
+    const std::vector<std::string> keys = DifferingKeys(control, arm);
     bool lever_differs = false;
     for (const std::string& key : keys) {
       bool is_lever = false;

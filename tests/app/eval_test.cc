@@ -127,10 +127,10 @@ TEST(Eval, WritesRowsPerTerrainAndEpisodeIntoOut) {
     const double distance = e["distance_m"].get<double>();
     EXPECT_GE(distance, 0.0);
     EXPECT_LT(distance, 4.0);
-    if (e["terrain"] == "flat") {
-      EXPECT_EQ(e["rise_last_s_m"].get<double>(), 0.0);
+    for (const char* rise : {"rise_last_s_m", "rise_second_before_m"}) {
+      if (e["terrain"] == "flat") EXPECT_EQ(e[rise].get<double>(), 0.0) << rise;
+      EXPECT_LT(std::abs(e[rise].get<double>()), 0.2) << rise;
     }
-    EXPECT_LT(std::abs(e["rise_last_s_m"].get<double>()), 0.2);
   }
   // Envs alternate over the two types.
   EXPECT_EQ(j["by_terrain"]["flat"]["episodes"], 2);
