@@ -342,10 +342,10 @@ TEST(Png, RoundTripsSizeAndPixelsAndLeavesNoTemporaryFile) {
 TEST(LineChart, EmptyConstantAndNanSeriesRender) {
   Panel empty{"empty", "x", "y", {}};
   Panel constant{"constant", "x", "y", {}};
-  constant.series = {{"", SeriesColor(0), {0, 1, 2}, {3, 3, 3}}};
+  constant.series = {{"", SeriesColor(0), {0, 1, 2}, {3, 3, 3}, {}, {}}};
   Panel with_nan{"nan", "x", "y", {}};
-  with_nan.series = {{"a", SeriesColor(1), {0, 1, 2, 3}, {1, NAN, INFINITY, 2}},
-                     {"b", SeriesColor(2), {0, 1}, {NAN, NAN}}};
+  with_nan.series = {{"a", SeriesColor(1), {0, 1, 2, 3}, {1, NAN, INFINITY, 2}, {}, {}},
+                     {"b", SeriesColor(2), {0, 1}, {NAN, NAN}, {}, {}}};
   const Canvas c = RenderLineFigure({empty, constant, with_nan}, {"t", 3, 300, 200, 1});
   EXPECT_EQ(c.width(), 3 * 300 + 12);
   // The constant series is drawn in (nearly) its colour along one row of its panel.
