@@ -22,6 +22,24 @@ void CellErrorSums::Add(const Eigen::VectorXd& diff) {
   ++samples;
 }
 
+GroundHistory::GroundHistory(int capacity, const Eigen::VectorXd& spawn_heights)
+    : ring_(capacity, spawn_heights.size()), written_(spawn_heights.size(), 1) {
+  ring_.row(0) = spawn_heights.transpose();
+}
+
+void GroundHistory::Push(int env, double height) {
+  ring_(written_[env] % ring_.rows(), env) = height;
+  ++written_[env];
+}
+
+double GroundHistory::Back(int env, int back) const {
+  if (back < 0 || back >= ring_.rows()) {
+    throw std::out_of_range("GroundHistory::Back: " + std::to_string(back) + " outside [0, " +
+                            std::to_string(ring_.rows()) + ")");
+  }
+  return ring_(std::max(0, written_[env] - 1 - back) % ring_.rows(), env);
+}
+
 PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
                                 const rl::CheckpointContract& contract, int episodes,
                                 const std::string& checkpoint) {
@@ -43,27 +61,21 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
     rows[i].level = env->curriculum().level(i);
   }
   std::vector<char> finished(n, 0);
-  // Terrain height under each base over the last two seconds, a ring per env: (2 window x n).
-  // The last second holds the fall itself (a robot that tumbles back down the steps it was
-  // climbing reads as descending); the second before it says what the robot was doing.
+  // The terrain under each base over the last two seconds. The last second holds the fall
+  // itself (a robot that tumbles back down the steps it was climbing reads as descending); the
+  // second before it says what the robot was doing.
   const int window = std::max(1, static_cast<int>(std::lround(1.0 / env->step_dt())));
-  const int ring = 2 * window;
-  Eigen::MatrixXd ground(ring, n);
-  std::vector<int> live_steps(n, 1);  // entries written into the ring, the spawn's included
-  std::vector<Eigen::Vector2d> spawn(n), last_xy(n);
-  // The ring's entry `back` steps before env i's last one (the spawn's while the episode is
-  // shorter than that).
-  auto ground_back = [&](int i, int back) {
-    return ground(std::max(0, live_steps[i] - 1 - back) % ring, i);
-  };
   auto ground_under = [&](int i) {
     const Eigen::Vector3d& p = env->state(i).base_pos_w;
     return env->terrain().Height(p.x(), p.y());
   };
+  std::vector<Eigen::Vector2d> spawn(n), last_xy(n);
+  Eigen::VectorXd spawn_ground(n);
   for (int i = 0; i < n; ++i) {
     spawn[i] = last_xy[i] = env->state(i).base_pos_w.head<2>();
-    ground(0, i) = ground_under(i);
+    spawn_ground(i) = ground_under(i);
   }
+  GroundHistory ground(2 * window, spawn_ground);
   // The policy's heightmap against the ground truth, cell by cell, on every live step: what a
   // noisy or EDS source costs in the closed loop (0 for the ground-truth source).
   const bool has_heightmap = env->spec().heightmap_enabled;
@@ -89,13 +101,12 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
         r.off_terrain = !r.fell && r.length_s < max_length_s - 0.5 * env->step_dt();
         r.level_after = env->curriculum().level(i);
         r.distance_m = (last_xy[i] - spawn[i]).norm();
-        r.rise_last_s_m = ground_back(i, 0) - ground_back(i, window - 1);
-        r.rise_second_before_m = ground_back(i, window - 1) - ground_back(i, ring - 1);
+        r.rise_last_s_m = ground.Back(i, 0) - ground.Back(i, window - 1);
+        r.rise_second_before_m = ground.Back(i, window - 1) - ground.Back(i, 2 * window - 1);
         continue;
       }
       last_xy[i] = env->state(i).base_pos_w.head<2>();
-      ground(live_steps[i] % ring, i) = ground_under(i);
-      ++live_steps[i];
+      ground.Push(i, ground_under(i));
       if (has_heightmap) {
         diff.noalias() = env->heightmap().col(i) - env->heightmap_ground_truth().col(i);
         result.cells.Add(diff);

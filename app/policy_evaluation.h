@@ -53,6 +53,22 @@ struct CellErrorSums {
   }
 };
 
+// The terrain height under each env's base over its last `capacity` live steps, a ring per env
+// (entry 0 is the spawn's): how far the ground rose or fell before an episode ended.
+class GroundHistory {
+ public:
+  // spawn_heights (num_envs): the first entry of each env.
+  GroundHistory(int capacity, const Eigen::VectorXd& spawn_heights);
+  void Push(int env, double height);
+  // The height `back` entries before env's last one (the spawn's when fewer were written);
+  // throws std::out_of_range when back is outside [0, capacity).
+  double Back(int env, int back) const;
+
+ private:
+  Eigen::MatrixXd ring_;     // (capacity x num_envs)
+  std::vector<int> written_;  // entries written per env, the spawn's included
+};
+
 struct PolicyEvaluation {
   std::vector<EpisodeRow> episodes;  // one per env
   double max_length_s = 0;

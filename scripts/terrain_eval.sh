@@ -3,7 +3,8 @@
 # (docs/terrain.md): stairs up and down with 15 cm risers, slopes rising 0.3, boxes 15 cm, rough
 # 8 cm, and the flat tile type; 20 episodes of 20 s each by default. Writes OUT/<terrain>/eval.json
 # and prints a markdown table (fall rate with its 95 % interval, falls of robots that were
-# climbing or descending the second before, how far the robots that lasted 20 s got from their spawn point, tracking errors).
+# climbing or descending the second before, how far the robots that lasted 20 s got from their
+# spawn point, tracking errors).
 # Usage: scripts/terrain_eval.sh POLICY.h5 OUT_DIR [EPISODES] [--set ...]
 # (HMLOCO=path/to/hmloco picks another binary, e.g. a copy that a rebuild cannot replace mid-run)
 # TERRAIN_COLUMNS=N lays N columns of the terrain side by side (default 1: one 8 m tile wide,

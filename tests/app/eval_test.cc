@@ -9,9 +9,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/policy_evaluation.h"
 #include "tests/app/run_cli.h"
 
 namespace hmloco::app {
@@ -101,6 +103,24 @@ TEST(Eval, ReportsTheClosedLoopHeightmapError) {
   fs::remove_all(dir);
 }
 
+// The ring behind rise_last_s_m / rise_second_before_m: the entry `back` before the last,
+// the spawn's while fewer were written, and its oldest entry once it has wrapped.
+TEST(GroundHistory, ReturnsTheEntryBackFromTheLastAndTheSpawnBeforeThat) {
+  hmloco::app::GroundHistory h(4, Eigen::Vector2d(10.0, 20.0));
+  EXPECT_EQ(h.Back(0, 0), 10.0);
+  EXPECT_EQ(h.Back(0, 3), 10.0);
+  for (int k = 1; k <= 6; ++k) h.Push(0, k);  // env 0: 10, 1, 2, ..., 6
+  EXPECT_EQ(h.Back(0, 0), 6.0);
+  EXPECT_EQ(h.Back(0, 1), 5.0);
+  EXPECT_EQ(h.Back(0, 3), 3.0);  // the oldest of the last four
+  h.Push(1, 21.0);
+  EXPECT_EQ(h.Back(1, 0), 21.0);
+  EXPECT_EQ(h.Back(1, 1), 20.0);
+  EXPECT_EQ(h.Back(1, 3), 20.0);  // fewer entries than that: the spawn's
+  EXPECT_THROW(h.Back(0, 4), std::out_of_range);
+  EXPECT_THROW(h.Back(0, -1), std::out_of_range);
+}
+
 // --out, the per-terrain and per-episode rows, the intervals and the echoed terrain.
 TEST(Eval, WritesRowsPerTerrainAndEpisodeIntoOut) {
   const fs::path dir = fs::temp_directory_path() / "hmloco_eval_rows_test";
@@ -128,7 +148,9 @@ TEST(Eval, WritesRowsPerTerrainAndEpisodeIntoOut) {
     EXPECT_GE(distance, 0.0);
     EXPECT_LT(distance, 4.0);
     for (const char* rise : {"rise_last_s_m", "rise_second_before_m"}) {
-      if (e["terrain"] == "flat") EXPECT_EQ(e[rise].get<double>(), 0.0) << rise;
+      if (e["terrain"] == "flat") {
+        EXPECT_EQ(e[rise].get<double>(), 0.0) << rise;
+      }
       EXPECT_LT(std::abs(e[rise].get<double>()), 0.2) << rise;
     }
   }
