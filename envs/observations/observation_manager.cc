@@ -58,6 +58,21 @@ std::vector<std::pair<std::string, ObservationTermDef>> ObservationTermCatalog(i
                       }, MirrorRule::kHalfPeriod,
                       "[sin, cos](2 pi phase), phase = (time since the reset) / gait_period_s "
                       "mod 1"}},
+      // Privileged terms, for the critic (the actor of a deployed robot cannot measure them):
+      // contacts and heights above the terrain tell the value function which foot carries the
+      // robot and how close a swing is to a riser, which the joints and heightmap only imply.
+      {"feet_contact", {2, [](const ObservationInput& in, double* o) {
+                          for (int f = 0; f < 2; ++f) o[f] = in.state->feet[f].in_contact;
+                        }, MirrorRule::kFeet,
+                        "1 if the foot touches the terrain, else 0 (left, right)"}},
+      {"feet_height", {2, [](const ObservationInput& in, double* o) {
+                         for (int f = 0; f < 2; ++f) o[f] = in.state->feet[f].height;
+                       }, MirrorRule::kFeet,
+                       "foot body origin above the terrain directly under it (left, right) (m)"}},
+      {"base_height", {1, [](const ObservationInput& in, double* o) {
+                         o[0] = in.state->base_height;
+                       }, MirrorRule::kInvariant,
+                       "base (pelvis) origin above the terrain directly under it (m)"}},
   };
   if (num_points > 0) {
     catalog.push_back({"heightmap", {num_points, [num_points](const ObservationInput& in,

@@ -103,6 +103,11 @@ SignedPermutation TermMirror(MirrorRule rule, int size, const MirrorContext& con
       }
       return p;
     }
+    case MirrorRule::kFeet:
+      expect_size(2, "per-foot");
+      return SignedPermutation{{1, 0}, {1.0f, 1.0f}};
+    case MirrorRule::kInvariant:
+      return SignedPermutation::Identity(size);
     case MirrorRule::kNone:
       break;
   }

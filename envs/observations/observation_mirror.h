@@ -31,6 +31,8 @@ enum class MirrorRule {
   kJoints,      // one value per joint, through the joint mirror
   kHalfPeriod,  // (sin, cos) of the gait clock: the mirrored gait is half a period later
   kGridRows,    // a heightmap grid (index iy * nx + ix): rows iy -> ny - 1 - iy
+  kFeet,        // one value per foot, left then right: the two swap
+  kInvariant,   // values the reflection leaves alone (a height above the terrain)
 };
 
 // What the rules need: the joint mirror and the heightmap grid.

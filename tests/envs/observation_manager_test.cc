@@ -126,6 +126,22 @@ TEST(ObservationGroup, GaitPhaseIsAPointOnTheUnitCircle) {
   }
 }
 
+TEST(ObservationGroup, PrivilegedTermsReadTheFeetLeftThenRightAndTheBaseHeight) {
+  ObservationGroupConfig c;
+  c.terms = {Term("feet_contact"), Term("feet_height"), Term("base_height")};
+  ObservationGroup g("observations.critic", c, kJoints, kPoints, false);
+  ASSERT_EQ(g.dim(), 5);
+  g.Allocate(1);
+  Rng rng(1);
+  Input in = MakeInput(0.0);
+  in.state.feet[0].in_contact = false, in.state.feet[1].in_contact = true;
+  in.state.feet[0].height = 0.12, in.state.feet[1].height = 0.03;
+  in.state.base_height = 0.74;
+  const std::vector<float> out = Compute(&g, 0, in, true, &rng);
+  const std::vector<float> expected = {0.0f, 1.0f, 0.12f, 0.03f, 0.74f};
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(out[i], expected[i], 1e-6) << i;
+}
+
 TEST(ObservationGroup, HistoryStacksOldestFirstAndResetFillsWithTheCurrentFrame) {
   ObservationGroupConfig c;
   c.history = 3;

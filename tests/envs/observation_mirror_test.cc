@@ -148,7 +148,7 @@ TEST(ObservationMirror, ObservationOfMirroredStateEqualsMirroredObservation) {
   group_config.history = 2;
   for (const char* term : {"base_lin_vel", "base_ang_vel", "projected_gravity",
                            "velocity_commands", "gait_phase", "joint_pos_rel", "joint_vel",
-                           "last_action"}) {
+                           "last_action", "feet_contact", "feet_height", "base_height"}) {
     group_config.terms.push_back(Obs(term, 0.5));
   }
   ObservationGroup group("observations.policy", group_config, 23, 0, false);
