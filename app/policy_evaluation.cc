@@ -99,6 +99,7 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
         --remaining;
         r.fell = env->time_outs()[i] == 0;
         r.off_terrain = !r.fell && r.length_s < max_length_s - 0.5 * env->step_dt();
+        r.ended_by = env->EndedBy(i);
         r.level_after = env->curriculum().level(i);
         r.distance_m = (last_xy[i] - spawn[i]).norm();
         r.rise_last_s_m = ground.Back(i, 0) - ground.Back(i, window - 1);
@@ -116,6 +117,7 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
       r.lin_err += env->step_dt() * std::hypot(s.command.vx - s.base_lin_vel_b.x(),
                                                s.command.vy - s.base_lin_vel_b.y());
       r.ang_err += env->step_dt() * std::abs(s.command.wz - s.base_ang_vel_b.z());
+      r.command_speed += env->step_dt() * std::hypot(s.command.vx, s.command.vy);
     }
   }
   // Time averages over the measured steps (all but the terminal one).
@@ -123,6 +125,7 @@ PolicyEvaluation EvaluatePolicy(const AppConfig& config_in, ActorCritic& policy,
     const double measured = std::max(r.length_s - env->step_dt(), env->step_dt());
     r.lin_err /= measured;
     r.ang_err /= measured;
+    r.command_speed /= measured;
   }
 
   result.episodes = std::move(rows);

@@ -25,6 +25,10 @@ struct EpisodeRow {
   double lin_err = 0, ang_err = 0;  // time-averaged tracking errors (m/s, rad/s)
   bool fell = false;         // ended by a termination
   bool off_terrain = false;  // walked off the tile grid (a truncation, not a fall)
+  std::string ended_by;      // the termination term that ended it (envs/mdp/termination_terms.h)
+  // The commanded planar speed |(vx, vy)| averaged over the episode (m/s): a robot that ends
+  // near its spawn point was told to stand or walk slowly, or failed to walk.
+  double command_speed = 0;
   // Where the episode ended, from its last live state: the base's horizontal distance from its
   // spawn point (the curriculum's D), and the terrain height under the base then minus one
   // second before (> 0 climbing, < 0 descending), and the same rise over the second before that

@@ -420,4 +420,10 @@ void VecEnv::StepPhysicsOnly(const Eigen::MatrixXf& actions) {
   }
 }
 
+const std::string& VecEnv::EndedBy(int env) const {
+  static const std::string kNone;
+  const int end = slots_.at(env).ended;
+  return end == kRunning ? kNone : terminations_[end].name;
+}
+
 }  // namespace hmloco

@@ -82,6 +82,9 @@ class VecEnv : public VecEnvInterface {
   const Eigen::VectorXf& rewards() const override { return rewards_buf_; }
   const Eigen::VectorXf& dones() const override { return dones_; }
   const Eigen::VectorXf& time_outs() const override { return time_outs_; }
+  // The termination term that ended env's episode in the last Step() ("tilt", "time_out", ...;
+  // envs/mdp/termination_terms.h), "" when the episode goes on.
+  const std::string& EndedBy(int env) const;
   EpisodeStats& episode_stats() override { return episode_stats_; }
   double mean_terrain_level() const override { return curriculum_->MeanLevel(); }
   std::vector<int> CurriculumLevels() const override;

@@ -135,13 +135,15 @@ void RunEval(const EvalOptions& o) {
                         {"level", r.level},
                         {"fell", r.fell},
                         {"off_terrain", r.off_terrain},
+                        {"ended_by", r.ended_by},
                         {"length_s", Round(r.length_s)},
                         {"distance_m", Round(r.distance_m)},
                         {"rise_last_s_m", Round(r.rise_last_s_m)},
                         {"rise_second_before_m", Round(r.rise_second_before_m)},
                         {"return", Round(r.return_sum)},
                         {"lin_vel_error", Round(r.lin_err)},
-                        {"ang_vel_error", Round(r.ang_err)}});
+                        {"ang_vel_error", Round(r.ang_err)},
+                        {"command_speed", Round(r.command_speed)}});
   }
   result["per_episode"] = episodes;
   WriteTextAtomically(run.File("eval.json"), result.dump(2) + "\n");

@@ -139,7 +139,21 @@ TEST(Eval, WritesRowsPerTerrainAndEpisodeIntoOut) {
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "eval.json")), j);
   ASSERT_EQ(j["per_episode"].size(), 4u);
   int falls = 0;
-  for (const auto& e : j["per_episode"]) falls += e["fell"].get<bool>();
+  for (const auto& e : j["per_episode"]) {
+    falls += e["fell"].get<bool>();
+    // A fall names its termination, an episode that ran out of time says so, and the commanded
+    // speed lies in the command ranges (vx in [0, 1], |vy| <= 0.3).
+    const std::string ended_by = e["ended_by"].get<std::string>();
+    if (e["fell"].get<bool>()) {
+      EXPECT_TRUE(ended_by == "illegal_contact" || ended_by == "base_height" ||
+                  ended_by == "tilt")
+          << ended_by;
+    } else {
+      EXPECT_TRUE(ended_by == "time_out" || ended_by == "off_terrain") << ended_by;
+    }
+    EXPECT_GE(e["command_speed"].get<double>(), 0.0);
+    EXPECT_LE(e["command_speed"].get<double>(), std::hypot(1.0, 0.3) + 1e-9);
+  }
   EXPECT_DOUBLE_EQ(j["fall_rate"].get<double>(), falls / 4.0);
   for (const auto& e : j["per_episode"]) {
     // A few seconds of a tiny policy: it ends near its spawn point, on its own tile; a flat
