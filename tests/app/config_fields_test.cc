@@ -93,7 +93,7 @@ TEST(AppConfigFiles, EveryShippedTrainConfigLoads) {
 }
 
 // The keys whose values differ between two resolved configs: the field tables' scalars, and
-// the lists the tables do not spell out (one key per reward term, the observation terms whole)
+// the lists the tables do not spell out (one key per reward term, each observation group whole)
 // from the written env config.
 std::vector<std::string> DifferingKeys(const AppConfig& a, const AppConfig& b) {
   const std::vector<FieldRow> ra = Rows(a), rb = Rows(b);
@@ -112,7 +112,11 @@ std::vector<std::string> DifferingKeys(const AppConfig& a, const AppConfig& b) {
   for (const auto& [name, text] : rewards_b) {
     if (!rewards_a.count(name)) keys.push_back("rewards." + name);
   }
-  if (YamlText(ya["observations"]) != YamlText(yb["observations"])) keys.push_back("observations");
+  for (const char* group : {"policy", "critic"}) {
+    if (YamlText(ya["observations"][group]) != YamlText(yb["observations"][group])) {
+      keys.push_back(std::string("observations.") + group);
+    }
+  }
   return keys;
 }
 
@@ -127,6 +131,8 @@ TEST(AppConfigFiles, StudyArmsDifferFromTheirControlOnlyInTheirLever) {
   const std::vector<Arm> arms = {
       {"terrain_stage12_control", "terrain_stage14_batch",
        {"env.num_envs", "ppo.max_iterations", "runner.save_interval"}},
+      {"terrain_stage12_control", "terrain_stage16_privileged_critic", {"observations.critic"}},
+      {"terrain_stage12_control", "terrain_stage15_swing_height", {"rewards.feet_swing_height"}},
       {"terrain_stage12_control", "terrain_stage14_small_steps", {"ppo.desired_kl", "ppo.min_lr"}},
       {"terrain_stage12_control", "terrain_stage13_descent_share", {"terrain.type_shares"}},
       {"terrain_stage12_control", "terrain_stage12_symmetry", {"symmetry."}},
