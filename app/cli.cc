@@ -79,6 +79,7 @@ int RunCommands(int argc, char** argv) {
   AddPlotCommand(app);
   AddReportCommand(app);
   AddExportPolicyCommand(app);
+  AddAveragePoliciesCommand(app);
   AddRenderCommand(app);
   AddDatasetCommand(app);
   AddPretrainAeCommand(app);

@@ -32,6 +32,7 @@ void AddSweepCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
 void AddExportPolicyCommand(CLI::App& app);  // export_policy.cc
+void AddAveragePoliciesCommand(CLI::App& app);  // average_policies.cc
 void AddRenderCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
 void AddPretrainAeCommand(CLI::App& app);  // EDS stage 1 (pretrain_ae.cc)
