@@ -62,6 +62,20 @@ struct ColumnMap {
   std::vector<double> factor;
 };
 
+// A stacked group names its frames "term@t-k", k control steps back (ObservationGroup): the
+// newest frame of a stacked policy and the only frame of an unstacked one are the same input, so
+// "term@t-0" and "term" match, and a policy gains (or loses) a history with its older frames'
+// columns at zero.
+std::string NewestFrameAsTerm(const std::string& slice) {
+  const size_t at = slice.rfind("@t-0");
+  return at != std::string::npos && at + 4 == slice.size() ? std::string(slice, 0, at) : slice;
+}
+// The term a slice belongs to ("joint_vel@t-2" -> "joint_vel"): scales and resets are per term.
+std::string TermOfSlice(const std::string& slice) {
+  const size_t at = slice.find("@t-");
+  return at == std::string::npos ? slice : std::string(slice, 0, at);
+}
+
 // For every target column, the source column it takes its weights from. A term whose scale
 // differs (value = clip(raw + noise) * scale, so the input is raw * scale) gets its weights
 // times source_scale / target_scale: the product weight * input, hence the policy, is unchanged.
@@ -72,11 +86,11 @@ ColumnMap MapColumns(const std::vector<Slice>& source, const std::vector<Slice>&
   ColumnMap map{std::vector<int>(target_dim, -1), std::vector<double>(target_dim, 1.0)};
   for (const Slice& t : target) {
     const Slice* match = nullptr;
-    const bool reset =
-        std::find(reset_terms.begin(), reset_terms.end(), t.name) != reset_terms.end();
+    const std::string term = TermOfSlice(t.name);
+    const bool reset = std::find(reset_terms.begin(), reset_terms.end(), term) != reset_terms.end();
     for (const Slice& s : source) {
       if (reset) break;
-      if (s.name == t.name && s.size == t.size) match = &s;
+      if (NewestFrameAsTerm(s.name) == NewestFrameAsTerm(t.name) && s.size == t.size) match = &s;
     }
     if (!match) {
       report->zeroed.push_back(t.name);
@@ -84,7 +98,7 @@ ColumnMap MapColumns(const std::vector<Slice>& source, const std::vector<Slice>&
     }
     report->copied.push_back(t.name);
     double factor = 1.0;
-    const auto s_scale = source_scales.find(t.name), t_scale = target_scales.find(t.name);
+    const auto s_scale = source_scales.find(term), t_scale = target_scales.find(term);
     if (s_scale != source_scales.end() && t_scale != target_scales.end() &&
         s_scale->second != t_scale->second && t_scale->second != 0.0) {
       factor = s_scale->second / t_scale->second;

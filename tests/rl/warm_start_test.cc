@@ -182,6 +182,32 @@ TEST_F(WarmStartTest, NewPolicyActsAndValuesExactlyAsTheOldOneWhateverTheNewInpu
   }
 }
 
+// A policy given a history (ObservationGroup names its frames "term@t-k"): the newest frame
+// takes the single-frame policy's columns, the older frames start at zero, so it acts as before
+// whatever the older frames hold.
+TEST_F(WarmStartTest, AHistoryStartsWithTheNewestFrameAsTheOldInputAndTheOlderAtZero) {
+  config_.actor_obs_normalization = config_.critic_obs_normalization = false;
+  const std::string path = SaveSource(config_);
+  std::unique_ptr<ActorCritic> source = LoadPolicy(path);
+  std::vector<Slice> stacked;
+  for (const char* frame : {"@t-1", "@t-0"}) {
+    for (const Slice& s : src_actor_) stacked.push_back({s.name + frame, s.size});
+  }
+  ActorCritic target(Dim(stacked), Dim(src_critic_), 3, config_, 99);
+  const WarmStartReport report =
+      InitFromPolicy(path, Contract(stacked, src_critic_), "target.yaml", &target);
+  EXPECT_EQ(report.groups[0].copied,
+            (std::vector<std::string>{"base_ang_vel@t-0", "joint_pos@t-0", "last_action@t-0"}));
+  EXPECT_EQ(report.groups[0].zeroed,
+            (std::vector<std::string>{"base_ang_vel@t-1", "joint_pos@t-1", "last_action@t-1"}));
+  const Eigen::MatrixXf obs = Eigen::MatrixXf::Random(Dim(src_actor_), 5) * 4.f;
+  Eigen::MatrixXf stacked_obs(Dim(stacked), 5);
+  stacked_obs.topRows(Dim(src_actor_)) = Eigen::MatrixXf::Random(Dim(src_actor_), 5) * 10.f;
+  stacked_obs.bottomRows(Dim(src_actor_)) = obs;
+  EXPECT_LT((target.ActInference(stacked_obs) - source->ActInference(obs)).cwiseAbs().maxCoeff(),
+            1e-5f);
+}
+
 TEST_F(WarmStartTest, TermWithAnotherScaleActsAsBefore) {
   // joint_pos observed at scale 0.5 in the file and at 2.0 in the new policy: the new inputs are
   // 4x the old ones, the weights (or, with a normalizer, its statistics) take the factor 1/4.
