@@ -131,6 +131,7 @@ TEST(AppConfigFiles, StudyArmsDifferFromTheirControlOnlyInTheirLever) {
   const std::vector<Arm> arms = {
       {"terrain_stage12_control", "terrain_stage14_batch",
        {"env.num_envs", "ppo.max_iterations", "runner.save_interval"}},
+      {"terrain_stage12_control", "terrain_stage17_actor_history", {"observations.policy"}},
       {"terrain_stage12_control", "terrain_stage16_privileged_critic", {"observations.critic"}},
       {"terrain_stage12_control", "terrain_stage15_swing_height", {"rewards.feet_swing_height"}},
       {"terrain_stage12_control", "terrain_stage14_small_steps", {"ppo.desired_kl", "ppo.min_lr"}},
