@@ -1,9 +1,10 @@
 # The config terrain_walk.h5 was trained with (also stored inside the .h5): stage 11,
 # configs/train/terrain_stage11_long.yaml resolved, warm-started from
-# terrain_walk_stage7_stumble10.h5 (stage 7); the shipped weights are its iteration-1000 snapshot
-# (6.14M env steps), chosen among the run's snapshots on the five-column suite and confirmed on
-# fresh seeds (docs/benchmarks.md: "Stage 11"):
-#   hmloco export-policy --checkpoint runs/terrain-stage11-long/model_1000.h5 --out assets/policies/terrain_walk.h5
+# terrain_walk_stage7_stumble10.h5 (stage 7). The shipped weights are the mean of the run's six
+# snapshots at iterations 1000-6000 (36.86M env steps), chosen among 30 snapshots and 5 averages
+# on two selection seeds and confirmed on a third (docs/benchmarks.md: "Snapshot averaging"):
+#   hmloco average-policies --out runs/avg/avg_s11_all.h5 runs/terrain-stage11-long/model_{1000,2000,3000,4000,5000,6000}.h5
+#   hmloco export-policy --checkpoint runs/avg/avg_s11_all.h5 --out assets/policies/terrain_walk.h5
 robot:
   mjcf: assets/g1/g1.xml
   action_scale: 0.25
