@@ -5,7 +5,7 @@
 # arm measures what moving envs from climbing to descending 15 cm steps buys on each. Everything
 # else, start, seed and steps included, is stage 12's equal-step control
 # (configs/train/terrain_stage12_control.yaml):
-#   hmloco train --config configs/train/terrain_stage13_descent_share.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage13_descent_share.yaml --init-from assets/policies/terrain_walk_stage11.h5
 defaults: [terrain_stage12_control.yaml]
 
 terrain:

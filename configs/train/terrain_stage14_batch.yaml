@@ -5,7 +5,7 @@
 # (minibatches of 6144) for a quarter of the iterations, so the env steps (12.29M) and
 # snapshots (6.1M, 12.3M) are the control's; everything else, start and seed included, is stage
 # 12's equal-step control (configs/train/terrain_stage12_control.yaml):
-#   hmloco train --config configs/train/terrain_stage14_batch.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage14_batch.yaml --init-from assets/policies/terrain_walk_stage11.h5
 defaults: [terrain_stage12_control.yaml]
 
 env:

@@ -5,7 +5,7 @@
 # rule: lr / 1.5 above 2 x desired) with a floor ten times lower so it can get there; everything
 # else, start, seed and steps included, is stage 12's equal-step control
 # (configs/train/terrain_stage12_control.yaml):
-#   hmloco train --config configs/train/terrain_stage14_small_steps.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage14_small_steps.yaml --init-from assets/policies/terrain_walk_stage11.h5
 defaults: [terrain_stage12_control.yaml]
 
 ppo:

@@ -4,10 +4,10 @@
 # robot cannot measure). Stage 14 found the 256-env updates noise-limited; on stairs the return
 # turns on contact events that the joints and heightmap only imply, so a value function told them
 # should give advantages with less noise. The new columns of the critic's first layer start at
-# zero (--init-from), so at iteration 0 both networks act as the shipped walker's. Everything
+# zero (--init-from), so at iteration 0 both networks act as the stage 11 walker's. Everything
 # else is stage 12's equal-step control (configs/train/terrain_stage12_control.yaml: same start,
 # seed, steps and recipe):
-#   hmloco train --config configs/train/terrain_stage16_privileged_critic.yaml --init-from assets/policies/terrain_walk.h5
+#   hmloco train --config configs/train/terrain_stage16_privileged_critic.yaml --init-from assets/policies/terrain_walk_stage11.h5
 defaults: [terrain_stage12_control.yaml]
 
 observations:
