@@ -1,6 +1,6 @@
 # Stage 13 of the terrain walker: two of stairs up's eight shares move to stairs down, both stair
 # types on 6 of every 18 envs (stairs up 44 % -> 33 %, stairs down 22 % -> 33 %). Chosen when the
-# shipped walker's falls on both stairs tiles were counted as mostly descents; counted by what the
+# stage 11 walker's falls on both stairs tiles were counted as mostly descents; counted by what the
 # robot did the second before the fall, its stairs-up falls are climbs (docs/terrain.md), so this
 # arm measures what moving envs from climbing to descending 15 cm steps buys on each. Everything
 # else, start, seed and steps included, is stage 12's equal-step control
