@@ -6,8 +6,8 @@
 // on the same contract (observation terms, actions, timing, model), and are refused with an
 // error naming the file and the tensor or contract key that differ. Observation normalizers are
 // refused too: a mean of two normalizers' statistics is not the statistics of either's data.
-// The output is an export (no optimizer state): its iteration and env steps are the last
-// input's, and its contract lists the inputs under `averaged_from`.
+// The output is an export (no optimizer state): its iteration and env steps are the latest
+// input's (the largest iteration), and its contract lists the inputs under `averaged_from`.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -52,14 +52,17 @@ void AverageSnapshots(const std::vector<std::string>& inputs, const std::string&
   for (const std::string& in : inputs) named.push_back({"an input", in});
   RequireDistinctFiles({"--out", out}, named);
 
+  // Normalizers are not tensors of Parameters(): a policy with one is refused, not half-averaged.
+  auto require_no_normalizer = [](const ActorCritic& policy, const std::string& path) {
+    const ActorCriticConfig& config = policy.config();
+    if (config.actor_obs_normalization || config.critic_obs_normalization) {
+      throw std::runtime_error(path + ": policy.actor/critic_obs_normalization is on; averaging "
+                                      "normalizer statistics is not supported");
+    }
+  };
   rl::CheckpointInfo info;
   std::unique_ptr<ActorCritic> mean = rl::LoadPolicy(inputs[0], &info);
-  const ActorCriticConfig& config = mean->config();
-  if (config.actor_obs_normalization || config.critic_obs_normalization) {
-    throw std::runtime_error(inputs[0] +
-                             ": policy.actor/critic_obs_normalization is on; averaging "
-                             "normalizer statistics is not supported");
-  }
+  require_no_normalizer(*mean, inputs[0]);
   std::vector<nn::Param> sum = mean->Parameters();
   for (size_t f = 1; f < inputs.size(); ++f) {
     rl::CheckpointInfo other_info;
@@ -70,6 +73,7 @@ void AverageSnapshots(const std::vector<std::string>& inputs, const std::string&
       throw std::runtime_error(std::string(e.what()) + " (average-policies input " +
                                std::to_string(f + 1) + ")");
     }
+    require_no_normalizer(*other, inputs[f]);
     RequireSameContract(info.contract, inputs[0], other_info.contract, inputs[f]);
     const std::vector<nn::Param> add = other->Parameters();
     if (add.size() != sum.size()) {

@@ -1,7 +1,7 @@
 // hmloco average-policies on two snapshots of a tiny run: every tensor is the mean of the
 // inputs', the mean of a policy with itself acts as the policy, the inputs are listed in the
-// contract, and a policy of another contract or a missing file is refused with its name while
-// nothing is written.
+// contract, and a policy of another contract, one with normalizers or a missing file is refused
+// with its name while nothing is written.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -18,11 +18,13 @@ namespace {
 namespace fs = std::filesystem;
 
 // A tiny run of `config` with a snapshot after iteration 1 and the final checkpoint after 2.
-void TrainTwoSnapshots(const std::string& config, const fs::path& dir) {
+void TrainTwoSnapshots(const std::string& config, const fs::path& dir,
+                       const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {"train", "--config",
                                    std::string(HMLOCO_SOURCE_DIR) + "/configs/train/" + config,
                                    "--run-dir", dir.string()};
   for (const std::string& s : TinyTrainSets()) args.push_back(s);
+  for (const std::string& s : extra) args.push_back(s);
   for (const char* s : {"--set", "ppo.max_iterations=2", "--set", "runner.save_interval=1"}) {
     args.push_back(s);
   }
@@ -97,6 +99,16 @@ TEST(AveragePolicies, AnotherPolicyOrAMissingFileIsRefusedByNameAndNothingIsWrit
   const Outcome one = RunCapturing({"average-policies", "--out", out, terrain});
   EXPECT_NE(one.rc, 0);
   EXPECT_NE(one.err.find("two or more"), std::string::npos) << one.err;
+
+  // Normalizer statistics are not averaged: such snapshots are refused, not half-averaged.
+  TrainTwoSnapshots("terrain.yaml", dir / "normalized",
+                    {"--set", "policy.actor_obs_normalization=true"});
+  const std::string normalized = (dir / "normalized" / "checkpoint.h5").string();
+  const std::string normalized_1 = (dir / "normalized" / "model_1.h5").string();
+  const Outcome stats = RunCapturing({"average-policies", "--out", out, normalized_1, normalized});
+  EXPECT_NE(stats.rc, 0);
+  EXPECT_NE(stats.err.find(normalized_1), std::string::npos) << stats.err;
+  EXPECT_NE(stats.err.find("normalization"), std::string::npos) << stats.err;
 
   // The output may not be one of the inputs (it would be overwritten while being read).
   const Outcome onto_input = RunCapturing({"average-policies", "--out", terrain, terrain, flat});
